@@ -1,24 +1,53 @@
-# postfx::core — backend-neutral: formats, images, effects, the chain, and the
-# shader compiler (glslang → SPIR-V). It never sees a GL or Vulkan header;
-# tests/core_isolation checks that by listing every header core's sources pull in.
+# postfx::core — backend-neutral: formats, images, effect descriptions, the
+# registry, the chain, and the shader compiler (glslang → SPIR-V). It never
+# sees a GL or Vulkan header; the test core_isolation lists every header that
+# core's sources pull in and fails on any graphics-API header.
 
-# The compiler is an object library so that the build-time shader tool
-# (shaders_src/) and the runtime library share one compiler path.
-add_library(postfx_compiler_objects OBJECT
+# Everything but the embedded built-in effects. The build-time shader tool
+# (shaders_src/) links this too, so built-ins and user effects go through one
+# compiler path.
+add_library(postfx_core_base STATIC
   src/error.cpp
-)
-target_include_directories(postfx_compiler_objects PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(postfx_compiler_objects PUBLIC nlohmann_json::nlohmann_json)
-postfx_warnings(postfx_compiler_objects)
-
-add_library(postfx_core STATIC
   src/format.cpp
   src/color.cpp
   src/image.cpp
+  src/params.cpp
+  src/compiler/glslang_compile.cpp
+  src/compiler/compile_log.cpp
+  src/compiler/spirv_tools.cpp
+  src/compiler/spirv_reflect.cpp
+  src/effects/json_locations.cpp
+  src/effects/effect_description.cpp
+  src/effects/effect_link.cpp
+  src/effects/generators.cpp
+  src/effects/registry.cpp
+  src/chain/chain.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
 )
+target_include_directories(postfx_core_base
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(postfx_core_base
+  PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
+          SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json)
+# ENABLE_HLSL: Debian's glslang is built with HLSL; the header hides its HLSL options without it.
+set_source_files_properties(src/compiler/glslang_compile.cpp PROPERTIES COMPILE_DEFINITIONS ENABLE_HLSL)
+postfx_warnings(postfx_core_base)
+
+# The shader headers user HLSL may include as "postfx/...", embedded.
+file(GLOB POSTFX_SHADER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_src/include/postfx/*.hlsli)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
+          -DFUNCTION=postfx::builtinInclude -DBASE=${PROJECT_SOURCE_DIR}/shaders_src/include
+          "-DFILES=${POSTFX_SHADER_HEADERS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  DEPENDS ${POSTFX_SHADER_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+  COMMENT "Embedding shader headers")
+
+# The library hosts link: the base plus the built-in catalogue, whose
+# generated sources shaders_src/ adds to this target.
+add_library(postfx_core STATIC src/builtins/builtin_registry.cpp)
 add_library(postfx::core ALIAS postfx_core)
-target_link_libraries(postfx_core PUBLIC postfx_compiler_objects)
-target_include_directories(postfx_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(postfx_core PUBLIC postfx_core_base)
+target_include_directories(postfx_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 postfx_warnings(postfx_core)

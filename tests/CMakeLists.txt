@@ -1,1 +1,55 @@
-# placeholder
+include(GoogleTest)
+
+# --- Unit tests: no GPU --------------------------------------------------------
+add_executable(postfx_unit_tests
+  unit/compiler_test.cpp
+  unit/effect_file_test.cpp
+  unit/params_test.cpp
+  unit/color_test.cpp
+)
+target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
+target_compile_definitions(postfx_unit_tests PRIVATE
+  POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
+postfx_warnings(postfx_unit_tests)
+gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
+
+# --- core knows no graphics API ------------------------------------------------
+# Preprocesses every core source and public header with the include paths core
+# is built with and fails if any GL, Vulkan, EGL or OSMesa header is reached.
+file(GLOB_RECURSE core_files ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/*.hpp)
+add_test(NAME core_isolation
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross"
+    "-DFILES=${core_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
+set_tests_properties(core_isolation PROPERTIES LABELS "unit")
+
+# --- GPU tests: every backend, headless, debug layers on -----------------------
+if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
+  add_library(postfx_test_support STATIC
+    support/gpu_backends.cpp
+    support/compare.cpp
+    reference/reference_effects.cpp)
+  target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(postfx_test_support PUBLIC postfx::core postfx::gl postfx::vulkan postfx::support
+                        GTest::gtest ${CMAKE_DL_LIBS})
+  postfx_warnings(postfx_test_support)
+
+  add_executable(postfx_gpu_tests
+    gpu/device_test.cpp
+    gpu/effects_test.cpp
+    gpu/cross_backend_test.cpp
+    gpu/chain_errors_test.cpp
+  )
+  target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
+  target_compile_definitions(postfx_gpu_tests PRIVATE
+    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
+    POSTFX_GALLERY_DIR="${PROJECT_BINARY_DIR}/gallery")
+  postfx_warnings(postfx_gpu_tests)
+  # One ctest entry per test case, grouped and labelled by backend.
+  foreach(backend vulkan glspirv glglsl)
+    gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "${backend}." TEST_FILTER "*${backend}*"
+      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;${backend}")
+  endforeach()
+  gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "CrossBackend*"
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross")
+endif()

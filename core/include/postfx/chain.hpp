@@ -1,0 +1,106 @@
+// The chain: an ordered list of effect instances that the host drives — the
+// thesis's post-processing manager. It records passes on the Device the host
+// gave it; it never owns the device, the frame or the presentation.
+//
+// Guarantees:
+// - insert/remove/setParam either succeed or return an Error and leave the
+//   chain exactly as it was (same effects, order, parameters, device objects).
+// - apply() after the first frame at a given input size and format allocates
+//   no host memory and compiles nothing.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "postfx/device.hpp"
+#include "postfx/params.hpp"
+#include "postfx/registry.hpp"
+
+namespace postfx {
+
+struct EffectHandle {
+  uint32_t id = 0;
+  explicit operator bool() const { return id != 0; }
+  friend bool operator==(EffectHandle a, EffectHandle b) { return a.id == b.id; }
+};
+
+// Where insert() puts an effect.
+struct Position {
+  enum class Kind : uint8_t { End, Index, Before, After } kind = Kind::End;
+  size_t index = 0;          // Kind::Index: 0 = first; must be <= size()
+  EffectHandle relativeTo;   // Kind::Before / Kind::After
+  static Position end() { return {}; }
+  static Position at(size_t i) { return {Kind::Index, i, {}}; }
+  static Position before(EffectHandle h) { return {Kind::Before, 0, h}; }
+  static Position after(EffectHandle h) { return {Kind::After, 0, h}; }
+};
+
+struct FrameInputs {
+  TextureHandle color;  // the image to process; any supported format
+  double time = 0.0;    // seconds, for animated effects
+  double dt = 0.0;      // seconds since the previous frame; 0 (paused) is valid
+};
+
+struct ChainOptions {
+  // Format of targets between effects (EFFECTS.md: 8-bit intermediates band
+  // linear values in the darks). rgba16f by default.
+  Format intermediateFormat = Format::RGBA16F;
+  // Format of the chain's output; default: the input's format.
+  std::optional<Format> outputFormat;
+};
+
+struct ChainEntry {
+  EffectHandle handle;
+  std::string name;
+  std::string origin;  // "built-in" or the effect file
+};
+
+class Chain {
+ public:
+  Chain(Device& device, Registry& registry, ChainOptions options = {});
+  ~Chain();
+  Chain(const Chain&) = delete;
+  Chain& operator=(const Chain&) = delete;
+
+  // Looks `nameOrPath` up in the registry (see Registry::load), applies
+  // `params` over the defaults, creates what the effect needs on the device,
+  // and places it at `where`.
+  Result<EffectHandle> insert(std::string_view nameOrPath, const ParamOverrides& params = {},
+                              Position where = Position::end());
+  // Releases everything only this effect used (targets, pipelines, lookups).
+  Status remove(EffectHandle effect);
+
+  Status setParam(EffectHandle effect, std::string_view name, const ParamValue& value);
+  Result<ParamValue> param(EffectHandle effect, std::string_view name) const;
+  // The parameter declarations of an effect in the chain.
+  Result<std::vector<ParamDesc>> params(EffectHandle effect) const;
+
+  std::vector<ChainEntry> effects() const;  // in application order
+  size_t size() const;
+
+  // Runs the chain on inputs.color and returns the output texture, owned by
+  // the chain and valid until the next apply/insert/remove. An empty chain
+  // returns inputs.color itself. Submits the recorded work.
+  Result<TextureHandle> apply(const FrameInputs& inputs);
+
+ private:
+  struct Instance;
+  struct Pass;
+  Result<size_t> resolvePosition(const Position& where) const;
+  Instance* find(EffectHandle effect) const;
+  void release(Instance& instance);
+  Status prepareResources(Instance& instance);
+  Result<PipelineHandle> pipelineFor(Instance& instance, size_t pass, Format format);
+
+  Device& device_;
+  Registry& registry_;
+  ChainOptions options_;
+  std::vector<std::unique_ptr<Instance>> effects_;
+  uint32_t nextHandle_ = 1;
+};
+
+}  // namespace postfx

@@ -1,0 +1,81 @@
+// The one shader compiler path of postfx: HLSL (or Vulkan-flavoured GLSL 450)
+// → glslang → SPIR-V → validate → lint → optimise. Used at build time for the
+// built-in effects (shaders_src/, through the postfx-shaderc tool) and at run
+// time for user effect files; both produce the same words for the same source.
+//
+// Output SPIR-V follows the binding convention of device.hpp:
+//   register(b0) → binding 0 (the one cbuffer), register(tN) → binding 1+N as a
+//   combined image sampler (HLSL samplers are folded into their textures),
+//   descriptor set 0, no push constants.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "postfx/error.hpp"
+
+namespace postfx {
+
+enum class ShaderStage : uint8_t { Vertex, Fragment };
+enum class ShaderLanguage : uint8_t { Hlsl, Glsl };
+
+// Resolves #include "name" from `includer` (the path of the including file).
+// Returns the file's path and text, or nullopt when not found.
+struct IncludedFile {
+  std::string path;
+  std::string text;
+};
+using IncludeResolver =
+    std::function<std::optional<IncludedFile>(const std::string& name, const std::string& includer)>;
+
+struct ShaderSource {
+  std::string path;   // shown in errors; also the base for relative includes
+  std::string text;
+  ShaderLanguage language = ShaderLanguage::Hlsl;
+  ShaderStage stage = ShaderStage::Fragment;
+  std::string entry = "main";
+};
+
+struct CompileOptions {
+  bool optimize = true;          // spirv-opt performance passes
+  IncludeResolver resolveInclude;  // null: includes resolve against the includer's
+                                   // folder, then the built-in postfx/ headers
+};
+
+// One member of the binding-0 cbuffer, as laid out by the HLSL packing rules.
+enum class UniformType : uint8_t { Float, Float2, Float3, Float4, Int, Uint, Bool, Other };
+struct UniformMember {
+  std::string name;
+  UniformType type = UniformType::Other;
+  uint32_t offset = 0;  // bytes from the start of the cbuffer
+  uint32_t size = 0;    // bytes
+};
+
+struct ShaderReflection {
+  uint32_t uniformBytes = 0;            // declared size of the cbuffer, 0 if none
+  std::vector<UniformMember> uniforms;  // members in declaration order
+  uint32_t textureSlots = 0;            // 1 + highest tN used (0 if none)
+  std::vector<std::string> textureNames;  // by slot; "" where unused
+};
+
+struct CompiledShader {
+  std::vector<uint32_t> spirv;
+  ShaderReflection reflection;
+  std::vector<std::string> dependencies;  // every file read, main source first
+};
+
+// Compile, validate, lint and (optionally) optimise one shader stage.
+// Errors: CompileError with the shader's file:line:col, LintError /
+// BindingError for SPIR-V that a backend could not run.
+Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOptions& options = {});
+
+// Reflection of an already compiled module (used for embedded built-ins).
+Result<ShaderReflection> reflectShader(const std::vector<uint32_t>& spirv);
+
+// The built-in shader headers that user HLSL may #include as "postfx/<name>".
+std::optional<IncludedFile> builtinInclude(const std::string& name);
+
+}  // namespace postfx

@@ -1,0 +1,15 @@
+// Declarations of the generated built-in data (definitions live in the build
+// folder, written by postfx-shaderc and shaders_src/CMakeLists.txt).
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "postfx/registry.hpp"
+
+namespace postfx::builtin {
+
+std::span<const uint32_t> fullscreenVertexShader();
+std::vector<BuiltinEffect> catalogue();
+
+}  // namespace postfx::builtin

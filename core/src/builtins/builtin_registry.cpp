@@ -1,0 +1,15 @@
+// Registry::withBuiltins(): the catalogue compiled into the library. The
+// effect list and the SPIR-V come from sources generated at build time
+// (shaders_src/CMakeLists.txt, tool postfx-shaderc).
+#include "builtins/builtin_catalogue.hpp"
+#include "postfx/registry.hpp"
+
+namespace postfx {
+
+Registry Registry::withBuiltins() {
+  Registry registry(builtin::fullscreenVertexShader());
+  for (const BuiltinEffect& effect : builtin::catalogue()) registry.addBuiltin(effect);
+  return registry;
+}
+
+}  // namespace postfx

@@ -1,0 +1,25 @@
+// SPIR-V passes of the compiler path: SPIRV-Tools validation, legalisation and
+// optimisation, and postfx's own lint for what its backends cannot run.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "postfx/compiler.hpp"
+
+namespace postfx {
+
+Status validateSpirv(const std::vector<uint32_t>& words, const std::string& path);
+// HLSL from glslang needs legalisation (e.g. textures passed to functions).
+Status legalizeSpirv(std::vector<uint32_t>& words, const std::string& path);
+Status optimizeSpirv(std::vector<uint32_t>& words, const std::string& path);
+
+// Rejects modules that compile and validate but that a postfx backend would
+// run wrongly or not at all (TOOLCHAIN.md lists the silent GL traps):
+// push constants, separate images/samplers, storage resources, descriptor sets
+// other than 0, bindings off the convention, fragment I/O the full-screen
+// vertex shader cannot feed.
+Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const std::string& path);
+
+}  // namespace postfx

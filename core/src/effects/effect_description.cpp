@@ -1,0 +1,277 @@
+// Effect file (.pfx) parsing: JSON → EffectDescription, every schema error
+// located at path:line:col. The format is documented in docs/effect-files.md.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "effects/json_locations.hpp"
+#include "postfx/effect.hpp"
+
+namespace postfx {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+class Parser {
+ public:
+  Parser(const std::string& path, const std::string& text) : path_(path), locations_(text) {}
+
+  Error error(const std::string& pointer, const std::string& message) const {
+    return makeError(ErrorCode::ParseError, message, locations_.at(path_, pointer));
+  }
+
+  // Fails on keys other than `allowed`.
+  Status onlyKeys(const json& object, const std::string& pointer, const std::set<std::string>& allowed) const {
+    for (const auto& [key, value] : object.items()) {
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+        return error(pointer + "/" + key, "unknown key '" + key + "' (allowed: " + list + ")");
+      }
+    }
+    return okStatus();
+  }
+
+  Result<std::string> string(const json& object, const std::string& pointer, const char* key,
+                             bool required, std::string fallback = {}) const {
+    if (!object.contains(key)) {
+      if (required) return error(pointer, std::string("missing required key '") + key + "'");
+      return fallback;
+    }
+    const json& v = object[key];
+    if (!v.is_string()) return error(pointer + "/" + key, std::string("'") + key + "' must be a string");
+    return v.get<std::string>();
+  }
+
+  Result<ParamComponents> components(const json& v, const std::string& pointer, int n, const std::string& what) const {
+    ParamComponents c{};
+    if (v.is_number() && n >= 1) {
+      for (int i = 0; i < n; ++i) c[i] = v.get<double>();
+      return c;
+    }
+    if (v.is_array() && int(v.size()) == n) {
+      for (int i = 0; i < n; ++i) {
+        if (!v[i].is_number()) return error(pointer + "/" + std::to_string(i), what + " components must be numbers");
+        c[i] = v[i].get<double>();
+      }
+      return c;
+    }
+    return error(pointer, what + " must be a number or an array of " + std::to_string(n) + " numbers");
+  }
+
+  Result<ParamDesc> param(const std::string& name, const json& v, const std::string& pointer) const {
+    static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(name, identifier))
+      return error(pointer, "parameter name '" + name + "' is not an HLSL identifier");
+    if (name.rfind("pfx_", 0) == 0)
+      return error(pointer, "parameter names starting with 'pfx_' are reserved");
+    if (!v.is_object()) return error(pointer, "parameter '" + name + "' must be an object");
+    POSTFX_TRY(onlyKeys(v, pointer, {"type", "default", "min", "max", "choices", "description"}));
+    ParamDesc d;
+    d.name = name;
+    auto typeName = string(v, pointer, "type", true);
+    if (!typeName) return typeName.error();
+    static const std::pair<const char*, ParamType> types[] = {
+        {"float", ParamType::Float}, {"float2", ParamType::Float2}, {"float3", ParamType::Float3},
+        {"float4", ParamType::Float4}, {"int", ParamType::Int}, {"bool", ParamType::Bool},
+        {"enum", ParamType::Enum}};
+    bool known = false;
+    for (const auto& [n, t] : types)
+      if (*typeName == n) { d.type = t; known = true; }
+    if (!known)
+      return error(pointer + "/type", "unknown parameter type '" + *typeName +
+                                          "' (float, float2, float3, float4, int, bool, enum)");
+    auto descr = string(v, pointer, "description", false);
+    if (!descr) return descr.error();
+    d.description = *descr;
+    const int n = componentCount(d.type);
+    if (!v.contains("default")) return error(pointer, "parameter '" + name + "' needs a 'default'");
+    const json& def = v["default"];
+    if (d.type == ParamType::Enum) {
+      if (!v.contains("choices") || !v["choices"].is_array() || v["choices"].empty())
+        return error(pointer, "enum parameter '" + name + "' needs a non-empty 'choices' array");
+      for (size_t i = 0; i < v["choices"].size(); ++i) {
+        const json& ch = v["choices"][i];
+        if (!ch.is_string()) return error(pointer + "/choices/" + std::to_string(i), "choices must be strings");
+        d.choices.push_back(ch.get<std::string>());
+      }
+      if (!def.is_string()) return error(pointer + "/default", "the default of an enum is one of its choices");
+      auto it = std::find(d.choices.begin(), d.choices.end(), def.get<std::string>());
+      if (it == d.choices.end()) return error(pointer + "/default", "default '" + def.get<std::string>() + "' is not a choice");
+      d.defaultValue[0] = double(it - d.choices.begin());
+      d.min[0] = 0;
+      d.max[0] = double(d.choices.size() - 1);
+      if (v.contains("min") || v.contains("max")) return error(pointer, "an enum has no min/max");
+      return d;
+    }
+    if (v.contains("choices")) return error(pointer + "/choices", "only enum parameters have choices");
+    if (d.type == ParamType::Bool) {
+      if (!def.is_boolean()) return error(pointer + "/default", "the default of a bool is true or false");
+      d.defaultValue[0] = def.get<bool>() ? 1 : 0;
+      if (v.contains("min") || v.contains("max")) return error(pointer, "a bool has no min/max");
+      return d;
+    }
+    if (d.type == ParamType::Int && !(def.is_number_integer()))
+      return error(pointer + "/default", "the default of an int must be an integer");
+    auto dv = components(def, pointer + "/default", n, "default");
+    if (!dv) return dv.error();
+    d.defaultValue = *dv;
+    if (v.contains("min")) {
+      auto m = components(v["min"], pointer + "/min", n, "min");
+      if (!m) return m.error();
+      d.min = *m;
+    }
+    if (v.contains("max")) {
+      auto m = components(v["max"], pointer + "/max", n, "max");
+      if (!m) return m.error();
+      d.max = *m;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (d.min[i] > d.max[i]) return error(pointer, "parameter '" + name + "': min > max");
+      if (!(d.defaultValue[i] >= d.min[i] && d.defaultValue[i] <= d.max[i]))
+        return error(pointer + "/default", "default of '" + name + "' is outside [min, max]");
+    }
+    return d;
+  }
+
+  Result<PassDescription> pass(const json& v, const std::string& pointer) const {
+    if (!v.is_object()) return error(pointer, "a pass must be an object");
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format"}));
+    PassDescription p;
+    p.where = locations_.at(path_, pointer);
+    auto name = string(v, pointer, "name", true);
+    if (!name) return name.error();
+    p.name = *name;
+    auto shader = string(v, pointer, "shader", true);
+    if (!shader) return shader.error();
+    p.shader = *shader;
+    const auto dot = p.shader.rfind('.');
+    const std::string ext = dot == std::string::npos ? "" : p.shader.substr(dot);
+    if (ext == ".hlsl") p.language = ShaderLanguage::Hlsl;
+    else if (ext == ".glsl") p.language = ShaderLanguage::Glsl;
+    else
+      return makeError(ErrorCode::WrongExtension,
+                       "shader '" + p.shader + "' must end in .hlsl (HLSL) or .glsl (GLSL 450)",
+                       locations_.at(path_, pointer + "/shader"));
+    auto entry = string(v, pointer, "entry", false, "main");
+    if (!entry) return entry.error();
+    p.entry = *entry;
+    if (v.contains("format")) {
+      auto f = string(v, pointer, "format", true);
+      if (!f) return f.error();
+      p.format = parseFormat(*f);
+      if (!p.format) return error(pointer + "/format", "unknown format '" + *f + "' (rgba8, rgba8_srgb, rgba16f, rgba32f)");
+    }
+    if (v.contains("inputs")) {
+      const json& inputs = v["inputs"];
+      if (!inputs.is_array()) return error(pointer + "/inputs", "'inputs' must be an array");
+      for (size_t i = 0; i < inputs.size(); ++i) {
+        const std::string ip = pointer + "/inputs/" + std::to_string(i);
+        PassInputDesc in;
+        if (inputs[i].is_string()) {
+          in.source = inputs[i].get<std::string>();
+        } else if (inputs[i].is_object()) {
+          POSTFX_TRY(onlyKeys(inputs[i], ip, {"source", "filter"}));
+          auto s = string(inputs[i], ip, "source", true);
+          if (!s) return s.error();
+          in.source = *s;
+          auto f = string(inputs[i], ip, "filter", false, "nearest");
+          if (!f) return f.error();
+          if (*f == "linear") in.filter = Filter::Linear;
+          else if (*f != "nearest") return error(ip + "/filter", "filter is 'nearest' or 'linear'");
+        } else {
+          return error(ip, "an input is a source name or {\"source\": ..., \"filter\": ...}");
+        }
+        p.inputs.push_back(in);
+      }
+    }
+    return p;
+  }
+
+  Result<EffectDescription> effect(const json& root) const {
+    if (!root.is_object()) return error("", "an effect file is a JSON object");
+    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes"}));
+    EffectDescription e;
+    e.path = path_;
+    auto name = string(root, "", "name", true);
+    if (!name) return name.error();
+    static const std::regex effectName("[a-z0-9_][a-z0-9_-]*");
+    if (!std::regex_match(*name, effectName))
+      return error("/name", "effect name '" + *name + "' must be lower-case letters, digits, '_' or '-'");
+    e.name = *name;
+    auto d = string(root, "", "description", false);
+    if (!d) return d.error();
+    e.description = *d;
+    if (root.contains("parameters")) {
+      const json& params = root["parameters"];
+      if (!params.is_object()) return error("/parameters", "'parameters' must be an object");
+      for (const auto& [key, value] : params.items()) {
+        auto p = param(key, value, "/parameters/" + key);
+        if (!p) return p.error();
+        e.params.push_back(std::move(*p));
+      }
+    }
+    if (root.contains("resources")) {
+      const json& res = root["resources"];
+      if (!res.is_object()) return error("/resources", "'resources' must be an object");
+      for (const auto& [key, value] : res.items()) {
+        const std::string rp = "/resources/" + key;
+        if (!value.is_object()) return error(rp, "a resource must be an object");
+        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width"}));
+        ResourceDesc r;
+        r.name = key;
+        auto g = string(value, rp, "generator", true);
+        if (!g) return g.error();
+        r.generator = *g;
+        if (value.contains("width")) {
+          const json& w = value["width"];
+          if (!w.is_number_integer() || w.get<int64_t>() < 2 || w.get<int64_t>() > 4096)
+            return error(rp + "/width", "width must be an integer in [2, 4096]");
+          r.width = uint32_t(w.get<int64_t>());
+        }
+        e.resources.push_back(std::move(r));
+      }
+    }
+    if (!root.contains("passes") || !root["passes"].is_array() || root["passes"].empty())
+      return error(root.contains("passes") ? "/passes" : "", "an effect needs a non-empty 'passes' array");
+    std::set<std::string> known = {"input"};
+    for (const auto& r : e.resources) known.insert(r.name);
+    for (size_t i = 0; i < root["passes"].size(); ++i) {
+      const std::string pp = "/passes/" + std::to_string(i);
+      auto p = pass(root["passes"][i], pp);
+      if (!p) return p.error();
+      for (size_t k = 0; k < p->inputs.size(); ++k)
+        if (!known.count(p->inputs[k].source))
+          return error(pp + "/inputs/" + std::to_string(k),
+                       "input '" + p->inputs[k].source + "' is not 'input', a resource, or an earlier pass");
+      if (known.count(p->name)) return error(pp + "/name", "pass name '" + p->name + "' is already used");
+      known.insert(p->name);
+      e.passes.push_back(std::move(*p));
+    }
+    return e;
+  }
+
+ private:
+  std::string path_;
+  JsonLocations locations_;
+};
+
+}  // namespace
+
+Result<EffectDescription> parseEffectDescription(const std::string& path, const std::string& text) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    what = pos == std::string::npos ? what : what.substr(pos);
+    return makeError(ErrorCode::ParseError, "invalid JSON: " + what,
+                     JsonLocations::fromOffset(path, text, e.byte == 0 ? 0 : e.byte - 1));
+  }
+  return Parser(path, text).effect(root);
+}
+
+}  // namespace postfx

@@ -1,0 +1,107 @@
+// linkEffect: the binding-convention check between an effect's description and
+// its compiled shaders (see effect.hpp).
+#include <set>
+
+#include "postfx/effect.hpp"
+#include "postfx/generators.hpp"
+
+namespace postfx {
+namespace {
+
+bool compatible(ParamType p, UniformType u) {
+  switch (p) {
+    case ParamType::Float: return u == UniformType::Float;
+    case ParamType::Float2: return u == UniformType::Float2;
+    case ParamType::Float3: return u == UniformType::Float3;
+    case ParamType::Float4: return u == UniformType::Float4;
+    case ParamType::Int:
+    case ParamType::Enum: return u == UniformType::Int || u == UniformType::Uint;
+    case ParamType::Bool: return u == UniformType::Bool || u == UniformType::Int || u == UniformType::Uint;
+  }
+  return false;
+}
+
+Error bindingError(const PassDescription& pass, const std::string& message) {
+  return makeError(ErrorCode::BindingError, message, pass.where);
+}
+
+}  // namespace
+
+Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription desc,
+                                                           std::vector<CompiledShader> shaders) {
+  if (shaders.size() != desc.passes.size())
+    return makeError(ErrorCode::InvalidArgument, "one compiled shader per pass expected");
+  auto def = std::make_shared<EffectDefinition>();
+  std::vector<bool> paramUsed(desc.params.size(), false);
+  for (const auto& r : desc.resources) {
+    const Generator* g = findGenerator(r.generator);
+    if (!g) return makeError(ErrorCode::ParseError, "resource '" + r.name + "': unknown generator '" + r.generator + "'", {desc.path, 0, 0});
+    for (const char* needed : g->params) {
+      bool found = false;
+      for (size_t i = 0; i < desc.params.size(); ++i)
+        if (desc.params[i].name == needed) { found = true; paramUsed[i] = true; }
+      if (!found)
+        return makeError(ErrorCode::ParseError, "generator '" + r.generator + "' reads parameter '" +
+                                                    needed + "', which the effect does not declare",
+                         {desc.path, 0, 0});
+    }
+  }
+  for (size_t p = 0; p < desc.passes.size(); ++p) {
+    const PassDescription& pass = desc.passes[p];
+    CompiledPass cp;
+    cp.desc = pass;
+    cp.spirv = std::move(shaders[p].spirv);
+    cp.reflection = std::move(shaders[p].reflection);
+    cp.paramSlots.assign(desc.params.size(), UniformSlot{});
+    cp.reservedSlots.assign(std::size(kReservedUniforms), UniformSlot{});
+    for (const UniformMember& m : cp.reflection.uniforms) {
+      bool matched = false;
+      for (size_t r = 0; r < std::size(kReservedUniforms); ++r) {
+        if (m.name != kReservedUniforms[r].name) continue;
+        if (m.type != kReservedUniforms[r].type)
+          return bindingError(pass, "cbuffer member '" + m.name + "' has the wrong type for a reserved uniform");
+        cp.reservedSlots[r] = {int32_t(m.offset), m.type};
+        matched = true;
+      }
+      for (size_t i = 0; i < desc.params.size() && !matched; ++i) {
+        if (m.name != desc.params[i].name) continue;
+        if (!compatible(desc.params[i].type, m.type))
+          return bindingError(pass, "cbuffer member '" + m.name + "' does not match parameter type " +
+                                        std::string(toString(desc.params[i].type)));
+        cp.paramSlots[i] = {int32_t(m.offset), m.type};
+        paramUsed[i] = true;
+        matched = true;
+      }
+      if (!matched)
+        return bindingError(pass, "cbuffer member '" + m.name + "' in '" + pass.shader +
+                                      "' is neither a parameter of the effect nor a reserved pfx_ uniform");
+    }
+    if (cp.reflection.textureSlots > pass.inputs.size())
+      return bindingError(pass, "'" + pass.shader + "' samples register(t" +
+                                    std::to_string(cp.reflection.textureSlots - 1) + ") but the pass declares " +
+                                    std::to_string(pass.inputs.size()) + " input(s)");
+    for (const PassInputDesc& in : pass.inputs) {
+      int32_t source = -1;
+      if (in.source != "input") {
+        bool found = false;
+        for (size_t k = 0; k < p && !found; ++k)
+          if (desc.passes[k].name == in.source) { source = int32_t(k); found = true; }
+        for (size_t r = 0; r < desc.resources.size() && !found; ++r)
+          if (desc.resources[r].name == in.source) { source = -2 - int32_t(r); found = true; }
+        if (!found) return bindingError(pass, "input '" + in.source + "' names nothing before this pass");
+      }
+      cp.inputSources.push_back(source);
+    }
+    def->passes.push_back(std::move(cp));
+    for (auto& d : shaders[p].dependencies) def->dependencies.push_back(std::move(d));
+  }
+  for (size_t i = 0; i < desc.params.size(); ++i)
+    if (!paramUsed[i])
+      return makeError(ErrorCode::BindingError,
+                       "parameter '" + desc.params[i].name + "' is not a cbuffer member of any pass",
+                       {desc.path, 0, 0});
+  def->desc = std::move(desc);
+  return std::shared_ptr<const EffectDefinition>(std::move(def));
+}
+
+}  // namespace postfx

@@ -1,0 +1,132 @@
+#include "postfx/registry.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace postfx {
+namespace fs = std::filesystem;
+
+namespace {
+
+Result<std::string> readText(const fs::path& path, SourceLocation from = {}) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return makeError(ErrorCode::FileNotFound, "cannot read '" + path.string() + "'", std::move(from));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool looksLikePath(std::string_view s) {
+  return s.find('/') != std::string_view::npos || s.find('.') != std::string_view::npos;
+}
+
+}  // namespace
+
+Registry::Registry(std::span<const uint32_t> vertexSpirv) : vertexSpirv_(vertexSpirv) {}
+
+void Registry::addBuiltin(BuiltinEffect effect) { builtins_.push_back(std::move(effect)); }
+
+void Registry::addSearchPath(fs::path folder) { searchPath_.push_back(std::move(folder)); }
+
+std::vector<EffectSummary> Registry::available() const {
+  std::vector<EffectSummary> out;
+  for (const auto& b : builtins_) {
+    const std::string path = "<built-in>/" + std::string(b.name) + kEffectFileExtension;
+    auto d = parseEffectDescription(path, std::string(b.descriptionJson));
+    if (d.ok()) out.push_back({d->name, d->description, "built-in", d->params});
+  }
+  for (const auto& folder : searchPath_) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.path().extension() != kEffectFileExtension) continue;
+      auto text = readText(entry.path());
+      if (!text) continue;
+      auto d = parseEffectDescription(entry.path().string(), *text);
+      if (d.ok()) out.push_back({d->name, d->description, entry.path().string(), d->params});
+    }
+  }
+  return out;
+}
+
+Result<std::shared_ptr<const EffectDefinition>> Registry::load(std::string_view nameOrPath) {
+  const std::string request(nameOrPath);
+  if (request.empty()) return makeError(ErrorCode::UnknownEffect, "empty effect name");
+  if (looksLikePath(request)) {
+    const fs::path path(request);
+    if (path.extension() != kEffectFileExtension)
+      return makeError(ErrorCode::WrongExtension, "'" + request + "' is not an effect file: expected the extension '" +
+                                                      kEffectFileExtension + "', got '" +
+                                                      path.extension().string() + "'");
+    if (!fs::exists(path)) return makeError(ErrorCode::FileNotFound, "effect file '" + request + "' does not exist");
+    return loadFile(path);
+  }
+  for (const auto& b : builtins_)
+    if (b.name == request) return loadBuiltin(b);
+  for (const auto& folder : searchPath_) {
+    const fs::path candidate = folder / (request + kEffectFileExtension);
+    if (fs::exists(candidate)) return loadFile(candidate);
+  }
+  // The thesis's check: a file of that name with another extension is refused.
+  for (const auto& folder : searchPath_) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+      if (entry.path().stem() == request)
+        return makeError(ErrorCode::WrongExtension,
+                         "found '" + entry.path().string() + "' but effect files must end in '" +
+                             kEffectFileExtension + "'");
+  }
+  std::string names;
+  for (const auto& s : available()) names += (names.empty() ? "" : ", ") + s.name;
+  return makeError(ErrorCode::UnknownEffect, "no effect named '" + request + "' (available: " + names + ")");
+}
+
+Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const BuiltinEffect& b) {
+  const std::string path = "<built-in>/" + std::string(b.name) + kEffectFileExtension;
+  if (auto it = cache_.find(path); it != cache_.end()) return it->second;
+  auto desc = parseEffectDescription(path, std::string(b.descriptionJson));
+  if (!desc) return desc.error();
+  if (desc->passes.size() != b.passSpirv.size())
+    return makeError(ErrorCode::InvalidArgument, "built-in '" + desc->name + "' was embedded with a different pass count");
+  std::vector<CompiledShader> shaders;
+  for (const auto& words : b.passSpirv) {
+    CompiledShader s;
+    s.spirv.assign(words.begin(), words.end());
+    auto r = reflectShader(s.spirv);
+    if (!r) return r.error();
+    s.reflection = std::move(*r);
+    shaders.push_back(std::move(s));
+  }
+  auto def = linkEffect(std::move(*desc), std::move(shaders));
+  if (def) cache_[path] = *def;
+  return def;
+}
+
+Result<std::shared_ptr<const EffectDefinition>> Registry::loadFile(const fs::path& path) {
+  const std::string key = fs::weakly_canonical(path).string();
+  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+  auto text = readText(path);
+  if (!text) return text.error();
+  auto desc = parseEffectDescription(path.string(), *text);
+  if (!desc) return desc.error();
+  std::vector<CompiledShader> shaders;
+  for (const PassDescription& pass : desc->passes) {
+    const fs::path shaderPath = path.parent_path() / pass.shader;
+    SourceLocation at = pass.where;
+    auto source = readText(shaderPath, at);
+    if (!source)
+      return makeError(ErrorCode::FileNotFound,
+                       "pass '" + pass.name + "': shader '" + shaderPath.string() + "' does not exist", at);
+    ShaderSource src{shaderPath.string(), std::move(*source), pass.language, ShaderStage::Fragment, pass.entry};
+    auto compiled = compileShader(src);
+    if (!compiled) return compiled.error();
+    shaders.push_back(std::move(*compiled));
+  }
+  auto def = linkEffect(std::move(*desc), std::move(shaders));
+  if (!def) return def.error();
+  auto withFile = std::make_shared<EffectDefinition>(**def);
+  withFile->dependencies.insert(withFile->dependencies.begin(), path.string());
+  cache_[key] = withFile;
+  return std::shared_ptr<const EffectDefinition>(withFile);
+}
+
+}  // namespace postfx

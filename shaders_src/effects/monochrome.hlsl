@@ -1,0 +1,20 @@
+// Monochrome (EFFECTS.md §1). Per pixel: Y = dot(weights, rgb), then the
+// two-tone mix tint_dark + (tint_light - tint_dark) * Y; alpha passes through.
+#include "postfx/color.hlsli"
+
+cbuffer Params : register(b0) {
+  int weights;        // 0 = rec709 on linear light, 1 = rec601 on display-encoded values
+  float3 tint_dark;
+  float3 tint_light;
+};
+
+Texture2D source : register(t0);
+SamplerState source_sampler : register(s0);
+
+float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
+  float4 c = source.Load(int3(position.xy, 0));
+  float3 rgb = weights == 1 ? pfx_linear_to_srgb(c.rgb) : c.rgb;
+  float y = dot(weights == 1 ? PFX_REC601 : PFX_REC709, rgb);
+  float3 toned = tint_dark + (tint_light - tint_dark) * y;
+  return float4(weights == 1 ? pfx_srgb_to_linear(toned) : toned, c.a);
+}

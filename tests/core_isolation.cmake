@@ -1,0 +1,20 @@
+# Script mode (see tests/CMakeLists.txt): lists the headers each core file
+# includes (-M) and fails on any graphics-API header.
+set(flags -std=c++20 -M -DENABLE_HLSL)
+foreach(dir IN LISTS INCLUDES)
+  list(APPEND flags -I${dir})
+endforeach()
+set(checked 0)
+foreach(file IN LISTS FILES)
+  execute_process(COMMAND ${CXX} ${flags} -x c++ ${file}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE headers ERROR_VARIABLE errors)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "core_isolation: ${file} cannot be preprocessed on its own:\n${errors}")
+  endif()
+  string(REGEX MATCHALL "[^\n]*(/GL/|/GLES[0-9]*/|/vulkan/|/EGL/|/KHR/|osmesa|glfw)[^\n]*" bad "${headers}")
+  if(bad)
+    message(FATAL_ERROR "core_isolation: ${file} reaches graphics-API headers:\n${bad}")
+  endif()
+  math(EXPR checked "${checked} + 1")
+endforeach()
+message(STATUS "core_isolation: ${checked} core files reach no GL/Vulkan/EGL header")

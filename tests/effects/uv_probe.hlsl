@@ -1,0 +1,6 @@
+Texture2D source : register(t0);
+SamplerState smp : register(s0);
+
+float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
+  return float4(uv, position.xy);
+}

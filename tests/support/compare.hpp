@@ -1,0 +1,27 @@
+// Image comparison for tests: the error statistics every test prints.
+#pragma once
+
+#include <string>
+
+#include "postfx/image.hpp"
+
+namespace postfx::testing {
+
+struct Difference {
+  double maxAbs = 0.0;        // in shader-view units (decoded values)
+  double maxLsb = 0.0;        // 8-bit formats: in codes (LSB); else 0
+  double maxUlpHalf = 0.0;    // maxAbs measured in fp16 ulps at the reference's magnitude
+  size_t differingPixels = 0; // pixels with any channel byte different
+  size_t pixels = 0;
+  size_t nonFinite = 0;       // NaN/Inf in `actual` where `expected` is finite
+  std::string worst;          // "x,y channel: actual vs expected" of the largest error
+};
+
+// Compares two images of the same size and format byte-wise and value-wise.
+Difference compare(const Image& actual, const Image& expected);
+std::string describe(const Difference& d);
+
+// fp16 ulp at magnitude |v| (normal range; subnormal ulp below 2^-14).
+double halfUlp(double v);
+
+}  // namespace postfx::testing
