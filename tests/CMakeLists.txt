@@ -28,13 +28,17 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   add_library(postfx_test_support STATIC
     support/gpu_backends.cpp
     support/compare.cpp
+    support/gpu_fixture.cpp
     reference/reference_effects.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(postfx_test_support PRIVATE
+    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   target_link_libraries(postfx_test_support PUBLIC postfx::core postfx::gl postfx::vulkan postfx::support
                         GTest::gtest ${CMAKE_DL_LIBS})
   postfx_warnings(postfx_test_support)
 
   add_executable(postfx_gpu_tests
+    gpu/effect_cases.cpp
     gpu/device_test.cpp
     gpu/effects_test.cpp
     gpu/cross_backend_test.cpp

@@ -1,0 +1,143 @@
+// postfx::gl — the OpenGL 4.5 core-profile implementation of postfx::Device.
+//
+// Checklist (what this backend is and promises):
+// - Needs a current GL >= 4.5 core-profile context. Every GL entry point is
+//   fetched through DeviceOptions::getProcAddress into a table owned by the
+//   device; there is no global or static mutable state, and libGL is not
+//   linked. createDevice fails with an Error naming the missing function or
+//   the too-old version/profile.
+// - Shaders: the same Vulkan-flavoured SPIR-V every backend gets. The backend
+//   patches a private copy: fragment OriginUpperLeft -> OriginLowerLeft (so
+//   gl_FragCoord.y = row + 0.5 when rendering through an FBO with no Y flip,
+//   as in Vulkan), vertex BuiltIn VertexIndex/InstanceIndex -> VertexId/
+//   InstanceId (ARB_gl_spirv's names; equal with glDrawArrays first = 0).
+//   Then either GL_ARB_gl_spirv (glShaderBinary + glSpecializeShader) or
+//   SPIRV-Cross -> "#version 450" GLSL. Both give identical pixels.
+//   Bindings: cbuffer b0 -> uniform-buffer binding 0; texture tN -> texture
+//   unit 1+N with a nearest or linear CLAMP_TO_EDGE sampler object.
+//   Rejected at createPipeline (BindingError): push constants, separate
+//   textures/samplers, storage buffers/images, bindings outside the convention,
+//   a cbuffer larger than uniformBytes.
+// - Formats: RGBA8 (GL_RGBA8), RGBA8_SRGB (GL_SRGB8_ALPHA8), RGBA16F, RGBA32F;
+//   immutable storage, one level. upload/download are tightly packed, row 0 =
+//   memory row 0 = the top row, no flip; 16F moves raw half bits.
+// - GL state the backend changes, and restores before returning (as imgui's
+//   GL3 backend does), so the host's context is left as it was:
+//     draw():     current program, draw framebuffer, vertex array, viewport 0,
+//                 active texture unit, GL_TEXTURE_2D binding and sampler
+//                 binding on units 1..textureCount, uniform-buffer binding 0
+//                 (indexed range and generic binding), color write mask 0,
+//                 polygon mode, clip control, FRAMEBUFFER_SRGB (enabled while
+//                 drawing), BLEND(0)/SCISSOR_TEST(0)/DEPTH_TEST/STENCIL_TEST/
+//                 CULL_FACE/RASTERIZER_DISCARD/COLOR_LOGIC_OP/DITHER
+//                 (disabled while drawing).
+//     upload()/download(): pixel pack/unpack store parameters and the
+//                 PIXEL_PACK/UNPACK_BUFFER bindings (textures and buffers are
+//                 otherwise touched only through direct state access).
+//     captureDebugOutput: enables DEBUG_OUTPUT + DEBUG_OUTPUT_SYNCHRONOUS and
+//                 installs a debug callback for the device's lifetime (the
+//                 previous callback is chained to, and restored with both
+//                 enables by the destructor).
+//   Never touched: the read framebuffer, texture unit 0, the GL error flag
+//   (failures are detected through object queries, not glGetError).
+// - Threading/context contract: the device uses the context current on the
+//   calling thread at createDevice; every call, destruction included, must be
+//   made on a thread where that same context is current. Not thread-safe.
+// - Resources: destroyTexture/destroyPipeline release at once (GL defers the
+//   real release until queued work is done). draw() allocates nothing on the
+//   host heap once a target's framebuffer exists (created at its first draw).
+//   submit() is glFlush; download() waits implicitly (glGetTextureImage).
+// - OsmesaContext (end of this header): a headless 4.5 core context for
+//   tests/CI; the only part of the backend that uses libOSMesa.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "postfx/device.hpp"
+
+namespace postfx::gl {
+
+// The host's loader (glfwGetProcAddress, eglGetProcAddress,
+// OsmesaContext::procAddress(), ...).
+using GetProcAddress = void* (*)(const char* name);
+
+// Auto: GL_ARB_gl_spirv when advertised, else SPIRV-Cross GLSL 450.
+enum class ShaderPath { Auto, Spirv, Glsl };
+
+struct DeviceOptions {
+  GetProcAddress getProcAddress = nullptr;  // required
+  ShaderPath shaderPath = ShaderPath::Auto;
+  // Install a KHR_debug callback (the context should be a debug context)
+  // collecting ERROR-type and HIGH-severity messages into debugMessages().
+  bool captureDebugOutput = false;
+};
+
+class GlDevice final : public postfx::Device {
+ public:
+  ~GlDevice() override;
+
+  const DeviceInfo& info() const override;
+
+  Result<TextureHandle> createTexture(const TextureDesc& desc) override;
+  void destroyTexture(TextureHandle texture) override;
+  Result<TextureDesc> describe(TextureHandle texture) const override;
+  Status upload(TextureHandle texture, std::span<const uint8_t> bytes) override;
+  Status download(TextureHandle texture, std::span<uint8_t> bytes) override;
+
+  Result<PipelineHandle> createPipeline(const PipelineDesc& desc) override;
+  void destroyPipeline(PipelineHandle pipeline) override;
+
+  Status draw(const PassDesc& pass) override;
+  Status submit() override;
+
+  // Wrap a host-owned GL_TEXTURE_2D (its level 0 must match desc: size and
+  // internal format). destroyTexture forgets it without deleting it.
+  Result<TextureHandle> importTexture(uint32_t glTextureName, const TextureDesc& desc);
+  // Captured KHR_debug messages (captureDebugOutput), oldest first, capped.
+  const std::vector<std::string>& debugMessages() const;
+  // Spirv or Glsl: the path chosen at creation.
+  ShaderPath activeShaderPath() const;
+
+  struct Impl;  // private (src/gl_device_impl.hpp)
+
+ private:
+  explicit GlDevice(std::unique_ptr<Impl> impl);
+  friend Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
+
+  std::unique_ptr<Impl> impl_;
+};
+
+// Uses the GL context current on the calling thread.
+Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
+
+// Headless: an OSMesa (Mesa llvmpipe) 4.5 core-profile context for tests,
+// tools and CI, rendering into a small private buffer (postfx draws into its
+// own FBOs; the default framebuffer is never used). OSMesa's attribute list
+// has no context-flags entry, so the debug flag cannot be set; Mesa still
+// reports KHR_debug messages once DEBUG_OUTPUT is enabled, which GlDevice
+// does for DeviceOptions::captureDebugOutput.
+class OsmesaContext {
+ public:
+  // Creates the context and makes it current on the calling thread.
+  static Result<std::unique_ptr<OsmesaContext>> create();
+  // Releases it from the calling thread if current there, then destroys it.
+  ~OsmesaContext();
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+
+  // Make this context current on the calling thread. (Cannot fail once
+  // create() succeeded: same context, same buffer.)
+  void makeCurrent();
+  // OSMesaGetProcAddress in the GetProcAddress shape (a plain function).
+  static GetProcAddress procAddress();
+
+ private:
+  OsmesaContext() = default;
+  void* context_ = nullptr;        // the OSMesaContext, kept opaque here
+  std::vector<uint32_t> buffer_;   // the 4x4 RGBA buffer OSMesaMakeCurrent needs
+};
+
+}  // namespace postfx::gl

@@ -1,0 +1,147 @@
+// postfx::vulkan — the Vulkan implementation of postfx::Device.
+//
+// What this backend supports and promises (checklist):
+// [x] Vulkan 1.1 core only: classic VkRenderPass + VkFramebuffer (no dynamic
+//     rendering), no push constants, no device extensions, no device features.
+// [x] Two modes. Headless (createHeadlessDevice): postfx creates and destroys
+//     the instance, debug messenger, device and queue. Host (createDevice): the
+//     host's instance/physical device/device/queue are borrowed and never
+//     destroyed; postfx creates and destroys only its own command pool, command
+//     buffer, fence, samplers, render passes, pipelines, descriptor pools,
+//     buffers, textures, image views and framebuffers.
+// [x] Formats: RGBA8_UNORM -> R8G8B8A8_UNORM, RGBA8_SRGB -> R8G8B8A8_SRGB
+//     (decoded on sample, encoded on write by the hardware), RGBA16F ->
+//     R16G16B16A16_SFLOAT, RGBA32F -> R32G32B32A32_SFLOAT. Formats without
+//     optimal-tiling SAMPLED + COLOR_ATTACHMENT + TRANSFER_SRC/DST (and
+//     SAMPLED_IMAGE_FILTER_LINEAR when a Linear input is bound) -> Unsupported.
+// [x] Textures: 2D, one mip, optimal tiling, device-local memory (one
+//     allocation per texture), usage SAMPLED | COLOR_ATTACHMENT | TRANSFER_SRC
+//     | TRANSFER_DST. Contents are undefined until uploaded or drawn.
+// [x] Layout contract: between postfx calls EVERY texture, created or imported,
+//     is in VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL. postfx expects imported
+//     images in that layout whenever the host calls into postfx and leaves them
+//     in it. After submit() returns, postfx's work has completed (fence waited).
+// [x] Memory rows: top row first = Vulkan's natural order (row 0 = y 0); no
+//     flipping anywhere (upload, download, draw).
+// [x] Binding convention: set 0, binding 0 = uniform buffer (only if
+//     uniformBytes > 0), bindings 1..textureCount = combined image samplers
+//     (textureCount <= 16), fragment stage. Samplers: nearest / linear,
+//     CLAMP_TO_EDGE, no mips.
+// [x] draw(): a render pass with loadOp DONT_CARE (the pass covers the whole
+//     target), storeOp STORE, 3 vertices, no vertex input, no blending, no
+//     depth; viewport/scissor dynamic = the full target.
+// [x] submit(): postfx owns the queue submission for now: it ends its command
+//     buffer, submits it to the queue with a fence and waits. In host mode the
+//     queue is shared: the host must not use it from another thread during a
+//     postfx call (Vulkan's external synchronization rule).
+//     PLANNED, NOT DONE YET: recording into the host's command buffer (and
+//     signalling/awaiting host semaphores) instead of submitting.
+// [x] upload()/download() record into the same command buffer as pending
+//     draws (so they are ordered with them) and then submit and wait.
+// [x] Destroying a texture or pipeline that recorded-but-unsubmitted work uses
+//     is safe: its Vulkan objects are DEFERRED and released after the next
+//     submission completes (submit(), upload(), download() or destruction).
+// [x] Steady state: once textures/pipelines exist and one frame has run,
+//     draw()+submit() do not allocate on the host heap (the uniform ring,
+//     descriptor pools and release lists only grow during warm-up).
+// [x] Errors: every fallible call returns Result/Status naming what failed
+//     (e.g. "vkCreateGraphicsPipelines failed for 'sepia.main':
+//     VK_ERROR_..."); nothing throws or aborts.
+// [ ] Not done: multiple queues, async compute, MSAA, mip maps, host command
+//     buffer recording, thread safety (one device = one thread at a time),
+//     memory sub-allocation.
+// No global or static mutable state: several devices may coexist.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "postfx/device.hpp"
+
+namespace postfx::vulkan {
+
+struct HeadlessOptions {
+  // Require VK_LAYER_KHRONOS_validation; creation fails with an Unsupported
+  // error naming the layer when it is not installed.
+  bool validation = true;
+  // Optional: pick the first physical device whose name contains this.
+  std::string deviceNameSubstring;
+};
+
+// Objects the host already created; postfx never destroys them. The device
+// must support Vulkan 1.1; queueFamilyIndex must name a graphics family and
+// queue must come from it.
+struct HostContext {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamilyIndex = 0;
+};
+
+// An image the host owns. Contract: it is in
+// VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL whenever the host hands control to
+// postfx (draw/upload/download/submit) and postfx leaves it in that layout; it
+// is 2D, one mip, one layer, single-sampled, with usage including SAMPLED |
+// COLOR_ATTACHMENT | TRANSFER_SRC | TRANSFER_DST, and its format is one of the
+// four above. Host writes to it must be complete and visible to fragment
+// shaders before the host calls into postfx (as for any sampled image).
+struct ImportedImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t width = 0;
+  uint32_t height = 0;
+};
+
+namespace detail {
+struct State;
+}
+
+class VulkanDevice;
+Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options = {});
+Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host);
+
+class VulkanDevice final : public postfx::Device {
+ public:
+  // Waits for postfx's own work, then destroys what postfx created (and, in
+  // headless mode, the device and instance). Unsubmitted work is discarded.
+  ~VulkanDevice() override;
+
+  const DeviceInfo& info() const override;
+
+  Result<TextureHandle> createTexture(const TextureDesc& desc) override;
+  void destroyTexture(TextureHandle texture) override;
+  Result<TextureDesc> describe(TextureHandle texture) const override;
+  Status upload(TextureHandle texture, std::span<const uint8_t> bytes) override;
+  Status download(TextureHandle texture, std::span<uint8_t> bytes) override;
+
+  Result<PipelineHandle> createPipeline(const PipelineDesc& desc) override;
+  void destroyPipeline(PipelineHandle pipeline) override;
+
+  Status draw(const PassDesc& pass) override;
+  Status submit() override;
+
+  // Wraps a host image as a texture (see ImportedImage for its contract). Not
+  // owned: destroyTexture forgets it and destroys only postfx's view and
+  // framebuffer of it, never the VkImage.
+  Result<TextureHandle> importImage(const ImportedImage& image);
+
+  // Validation-layer / debug-utils messages of severity WARNING or ERROR
+  // captured so far, one line each (headless mode; empty in host mode unless
+  // the host forwards its messages through recordDebugMessage).
+  const std::vector<std::string>& debugMessages() const;
+  void recordDebugMessage(std::string message);
+
+ private:
+  explicit VulkanDevice(std::unique_ptr<detail::State> state);
+  friend Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions&);
+  friend Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext&);
+
+  std::unique_ptr<detail::State> s_;
+};
+
+}  // namespace postfx::vulkan

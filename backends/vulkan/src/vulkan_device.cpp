@@ -1,0 +1,247 @@
+// VulkanDevice itself: the two ways to create one, the objects every device
+// needs (command pool/buffer, fence, samplers), command-buffer recording and
+// submission, deferred release, and destruction in dependency order.
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "postfx/vulkan/vulkan_device.hpp"
+#include "vulkan_instance.hpp"
+#include "vulkan_result.hpp"
+#include "vulkan_state.hpp"
+
+namespace postfx::vulkan {
+namespace detail {
+
+State::~State() {
+  if (device != VK_NULL_HANDLE) {
+    // submitAndWait() always waits, so nothing of postfx's is in flight unless
+    // a wait failed; wait once more (device idle only when postfx owns it).
+    if (ownsDevice) {
+      vkDeviceWaitIdle(device);
+    } else if (inFlight) {
+      vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+    }
+    for (Garbage& g : garbage) release(g);
+    garbage.clear();
+    for (auto& [id, t] : textures) {
+      (void)id;
+      Garbage g;
+      g.framebuffer = t.framebuffer;
+      g.view = t.view;
+      if (!t.imported) {
+        g.image = t.image;
+        g.memory = t.memory;
+      }
+      release(g);
+    }
+    textures.clear();
+    for (auto& [id, p] : pipelines) {
+      (void)id;
+      Garbage g;
+      g.pipeline = p.pipeline;
+      g.layout = p.layout;
+      g.setLayout = p.setLayout;
+      release(g);
+    }
+    pipelines.clear();
+    for (VkRenderPass rp : renderPasses) {
+      if (rp != VK_NULL_HANDLE) vkDestroyRenderPass(device, rp, nullptr);
+    }
+    for (VkSampler smp : samplers) {
+      if (smp != VK_NULL_HANDLE) vkDestroySampler(device, smp, nullptr);
+    }
+    for (const DescriptorPoolRec& p : descriptorPools) vkDestroyDescriptorPool(device, p.pool, nullptr);
+    destroyHostBuffer(device, staging);
+    destroyHostBuffer(device, readback);
+    destroyHostBuffer(device, uniforms);
+    if (fence != VK_NULL_HANDLE) vkDestroyFence(device, fence, nullptr);
+    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, nullptr);  // frees cmd
+    if (ownsDevice) vkDestroyDevice(device, nullptr);
+  }
+  if (ownsDevice) {
+    if (messenger != VK_NULL_HANDLE && destroyMessenger != nullptr) {
+      destroyMessenger(instance, messenger, nullptr);
+    }
+    if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, nullptr);
+  }
+}
+
+Status State::initCommon() {
+  vkGetPhysicalDeviceProperties(physicalDevice, &props);
+  vkGetPhysicalDeviceMemoryProperties(physicalDevice, &memProps);
+  if (props.apiVersion < VK_API_VERSION_1_1) {
+    return makeError(ErrorCode::Unsupported, std::string("Vulkan device '") + props.deviceName +
+                                                 "' supports only Vulkan 1.0; postfx::vulkan needs 1.1");
+  }
+  for (size_t i = 0; i < kFormatCount; ++i) {
+    VkFormatProperties fp;
+    vkGetPhysicalDeviceFormatProperties(physicalDevice, toVkFormat(static_cast<Format>(i)), &fp);
+    formatFeatures[i] = fp.optimalTilingFeatures;
+  }
+  info.backend = "vulkan";
+  info.deviceName = props.deviceName;
+  info.maxTextureSize = std::min({props.limits.maxImageDimension2D, props.limits.maxFramebufferWidth,
+                                  props.limits.maxFramebufferHeight});
+
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset as a whole after each submission
+  pi.queueFamilyIndex = queueFamily;
+  if (VkResult r = vkCreateCommandPool(device, &pi, nullptr, &commandPool); r != VK_SUCCESS) {
+    commandPool = VK_NULL_HANDLE;
+    return vkFailure("vkCreateCommandPool", "postfx command pool", r);
+  }
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = commandPool;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  if (VkResult r = vkAllocateCommandBuffers(device, &ai, &cmd); r != VK_SUCCESS) {
+    cmd = VK_NULL_HANDLE;
+    return vkFailure("vkAllocateCommandBuffers", "postfx command buffer", r);
+  }
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  if (VkResult r = vkCreateFence(device, &fi, nullptr, &fence); r != VK_SUCCESS) {
+    fence = VK_NULL_HANDLE;
+    return vkFailure("vkCreateFence", "postfx submission fence", r);
+  }
+  for (Filter f : {Filter::Nearest, Filter::Linear}) {
+    VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    si.magFilter = si.minFilter = f == Filter::Linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+    si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    si.minLod = si.maxLod = 0.0f;
+    si.unnormalizedCoordinates = VK_FALSE;
+    VkSampler& out = samplers[static_cast<size_t>(f)];
+    if (VkResult r = vkCreateSampler(device, &si, nullptr, &out); r != VK_SUCCESS) {
+      out = VK_NULL_HANDLE;
+      return vkFailure("vkCreateSampler", f == Filter::Linear ? "linear sampler" : "nearest sampler", r);
+    }
+  }
+  auto ring = createHostBuffer(device, memProps, 64 * 1024, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                               false, "uniform ring buffer");
+  if (!ring) return ring.error();
+  uniforms = *ring;
+  descriptorPools.reserve(16);
+  garbage.reserve(64);
+  return okStatus();
+}
+
+Status State::beginRecording() {
+  if (recording) return okStatus();
+  if (inFlight) {
+    return makeError(ErrorCode::BackendError,
+                     "cannot record: waiting for postfx's previous submission failed earlier");
+  }
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  if (VkResult r = vkBeginCommandBuffer(cmd, &bi); r != VK_SUCCESS) {
+    return vkFailure("vkBeginCommandBuffer", "postfx command buffer", r);
+  }
+  recording = true;
+  return okStatus();
+}
+
+Status State::submitAndWait(const char* caller) {
+  if (!recording) return okStatus();
+  recording = false;
+  Status result = okStatus();
+  if (VkResult r = vkEndCommandBuffer(cmd); r != VK_SUCCESS) {
+    result = vkFailure("vkEndCommandBuffer", caller, r);
+  } else {
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cmd;
+    if (VkResult r2 = vkQueueSubmit(queue, 1, &si, fence); r2 != VK_SUCCESS) {
+      result = vkFailure("vkQueueSubmit", caller, r2);
+    } else {
+      inFlight = true;
+      if (VkResult r3 = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX); r3 != VK_SUCCESS) {
+        // The work may still be running: keep everything alive (~State waits again).
+        return vkFailure("vkWaitForFences", caller, r3);
+      }
+      inFlight = false;
+      if (VkResult r4 = vkResetFences(device, 1, &fence); r4 != VK_SUCCESS) {
+        result = vkFailure("vkResetFences", caller, r4);
+      }
+    }
+  }
+  vkResetCommandPool(device, commandPool, 0);
+  resetFrameResources();
+  return result;
+}
+
+void State::retire(Garbage g) {
+  if (recording) {
+    garbage.push_back(g);
+  } else {
+    release(g);
+  }
+}
+
+void State::release(Garbage& g) {
+  if (g.framebuffer != VK_NULL_HANDLE) vkDestroyFramebuffer(device, g.framebuffer, nullptr);
+  if (g.view != VK_NULL_HANDLE) vkDestroyImageView(device, g.view, nullptr);
+  if (g.image != VK_NULL_HANDLE) vkDestroyImage(device, g.image, nullptr);
+  if (g.memory != VK_NULL_HANDLE) vkFreeMemory(device, g.memory, nullptr);
+  if (g.pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device, g.pipeline, nullptr);
+  if (g.layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device, g.layout, nullptr);
+  if (g.setLayout != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device, g.setLayout, nullptr);
+  destroyHostBuffer(device, g.buffer);
+  g = Garbage{};
+}
+
+void State::nameObject(VkObjectType type, uint64_t handle, const std::string& name) const {
+  if (setObjectName == nullptr || name.empty() || handle == 0) return;
+  VkDebugUtilsObjectNameInfoEXT ni{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+  ni.objectType = type;
+  ni.objectHandle = handle;
+  ni.pObjectName = name.c_str();
+  setObjectName(device, &ni);
+}
+
+}  // namespace detail
+
+VulkanDevice::VulkanDevice(std::unique_ptr<detail::State> state) : s_(std::move(state)) {}
+VulkanDevice::~VulkanDevice() = default;
+
+const DeviceInfo& VulkanDevice::info() const { return s_->info; }
+const std::vector<std::string>& VulkanDevice::debugMessages() const { return s_->messages; }
+void VulkanDevice::recordDebugMessage(std::string message) { s_->messages.push_back(std::move(message)); }
+Status VulkanDevice::submit() { return s_->submitAndWait("submit"); }
+
+Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options) {
+  auto state = std::make_unique<detail::State>();  // address is the messenger's user data
+  POSTFX_TRY(detail::createHeadlessObjects(*state, options));
+  POSTFX_TRY(state->initCommon());
+  return std::unique_ptr<VulkanDevice>(new VulkanDevice(std::move(state)));
+}
+
+Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host) {
+  if (host.instance == VK_NULL_HANDLE || host.physicalDevice == VK_NULL_HANDLE ||
+      host.device == VK_NULL_HANDLE || host.queue == VK_NULL_HANDLE) {
+    return makeError(ErrorCode::InvalidArgument,
+                     "createDevice: HostContext needs a non-null instance, physicalDevice, device and queue");
+  }
+  uint32_t n = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &n, nullptr);
+  std::vector<VkQueueFamilyProperties> fams(n);
+  vkGetPhysicalDeviceQueueFamilyProperties(host.physicalDevice, &n, fams.data());
+  if (host.queueFamilyIndex >= n || (fams[host.queueFamilyIndex].queueFlags & VK_QUEUE_GRAPHICS_BIT) == 0) {
+    return makeError(ErrorCode::InvalidArgument,
+                     "createDevice: HostContext::queueFamilyIndex " + std::to_string(host.queueFamilyIndex) +
+                         " is not a graphics queue family of the physical device");
+  }
+  auto state = std::make_unique<detail::State>();
+  state->ownsDevice = false;
+  state->instance = host.instance;
+  state->physicalDevice = host.physicalDevice;
+  state->device = host.device;
+  state->queue = host.queue;
+  state->queueFamily = host.queueFamilyIndex;
+  POSTFX_TRY(state->initCommon());
+  return std::unique_ptr<VulkanDevice>(new VulkanDevice(std::move(state)));
+}
+
+}  // namespace postfx::vulkan

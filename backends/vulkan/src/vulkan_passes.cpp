@@ -1,0 +1,211 @@
+// Passes: draw() validation and recording, the uniform ring buffer, the
+// descriptor pools, and the per-submission reset. Nothing on the success path
+// of draw() allocates on the host heap once warm-up has sized the ring and
+// the pools (fixed-size arrays on the stack, map look-ups only).
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "postfx/vulkan/vulkan_device.hpp"
+#include "vulkan_result.hpp"
+#include "vulkan_state.hpp"
+
+namespace postfx::vulkan {
+namespace detail {
+namespace {
+
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return a <= 1 ? v : (v + a - 1) / a * a; }
+
+Error drawError(ErrorCode code, const PipelineRec* p, const std::string& what) {
+  return makeError(code, "draw" + (p != nullptr ? " '" + p->debugName + "'" : std::string()) + ": " + what);
+}
+
+}  // namespace
+
+Result<VkDeviceSize> State::allocateUniforms(std::span<const uint8_t> bytes) {
+  const VkDeviceSize align = std::max<VkDeviceSize>(props.limits.minUniformBufferOffsetAlignment, 16);
+  VkDeviceSize offset = alignUp(uniformOffset, align);
+  if (offset + bytes.size() > uniforms.size) {
+    // Warm-up only: the old ring may be referenced by recorded work, so it is
+    // retired until the submission completes; the new one is twice as large.
+    VkDeviceSize size = std::max<VkDeviceSize>(uniforms.size * 2, 64 * 1024);
+    while (size < alignUp(bytes.size(), align)) size *= 2;
+    auto nb = createHostBuffer(device, memProps, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, false,
+                               "uniform ring buffer");
+    if (!nb) return nb.error();
+    Garbage g;
+    g.buffer = uniforms;
+    retire(g);
+    uniforms = *nb;
+    offset = 0;
+  }
+  std::memcpy(static_cast<uint8_t*>(uniforms.mapped) + offset, bytes.data(), bytes.size());
+  uniformOffset = offset + bytes.size();
+  return offset;
+}
+
+Result<VkDescriptorSet> State::allocateDescriptorSet(const PipelineRec& p) {
+  const uint32_t ubos = p.uniformBytes > 0 ? 1u : 0u;
+  while (descriptorPoolIndex < descriptorPools.size()) {
+    const DescriptorPoolRec& d = descriptorPools[descriptorPoolIndex];
+    if (d.setsLeft >= 1 && d.uniformsLeft >= ubos && d.samplersLeft >= p.textureCount) break;
+    ++descriptorPoolIndex;
+  }
+  if (descriptorPoolIndex == descriptorPools.size()) {  // warm-up only
+    const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kPoolUniforms},
+                                           {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kPoolSamplers}};
+    VkDescriptorPoolCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    ci.maxSets = kPoolSets;
+    ci.poolSizeCount = 2;
+    ci.pPoolSizes = sizes;
+    DescriptorPoolRec d{VK_NULL_HANDLE, kPoolSets, kPoolUniforms, kPoolSamplers};
+    if (VkResult r = vkCreateDescriptorPool(device, &ci, nullptr, &d.pool); r != VK_SUCCESS) {
+      return vkFailure("vkCreateDescriptorPool", p.debugName, r);
+    }
+    descriptorPools.push_back(d);
+  }
+  DescriptorPoolRec& d = descriptorPools[descriptorPoolIndex];
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ai.descriptorPool = d.pool;
+  ai.descriptorSetCount = 1;
+  ai.pSetLayouts = &p.setLayout;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  if (VkResult r = vkAllocateDescriptorSets(device, &ai, &set); r != VK_SUCCESS) {
+    return vkFailure("vkAllocateDescriptorSets", p.debugName, r);
+  }
+  d.setsLeft -= 1;
+  d.uniformsLeft -= ubos;
+  d.samplersLeft -= p.textureCount;
+  return set;
+}
+
+void State::resetFrameResources() {
+  for (DescriptorPoolRec& d : descriptorPools) {
+    if (d.setsLeft == kPoolSets) continue;
+    vkResetDescriptorPool(device, d.pool, 0);
+    d.setsLeft = kPoolSets;
+    d.uniformsLeft = kPoolUniforms;
+    d.samplersLeft = kPoolSamplers;
+  }
+  descriptorPoolIndex = 0;
+  uniformOffset = 0;
+  for (Garbage& g : garbage) release(g);
+  garbage.clear();  // keeps its capacity
+}
+
+}  // namespace detail
+
+using detail::PipelineRec;
+using detail::TextureRec;
+
+Status VulkanDevice::draw(const PassDesc& pass) {
+  detail::State& s = *s_;
+  auto pit = s.pipelines.find(pass.pipeline.id);
+  if (pit == s.pipelines.end()) {
+    return detail::drawError(ErrorCode::InvalidHandle, nullptr,
+                             "pipeline #" + std::to_string(pass.pipeline.id) +
+                                 " is not a live pipeline of this device");
+  }
+  const PipelineRec& p = pit->second;
+  auto tit = s.textures.find(pass.target.id);
+  if (tit == s.textures.end()) {
+    return detail::drawError(ErrorCode::InvalidHandle, &p,
+                             "target texture #" + std::to_string(pass.target.id) +
+                                 " is not a live texture of this device");
+  }
+  TextureRec& target = tit->second;
+  if (target.desc.format != p.targetFormat) {
+    return detail::drawError(ErrorCode::InvalidArgument, &p,
+                             "target texture #" + std::to_string(pass.target.id) + " is " +
+                                 std::string(toString(target.desc.format)) + " but the pipeline renders " +
+                                 std::string(toString(p.targetFormat)));
+  }
+  if (pass.inputs.size() != p.textureCount) {
+    return detail::drawError(ErrorCode::InvalidArgument, &p,
+                             std::to_string(pass.inputs.size()) + " inputs bound, the pipeline takes " +
+                                 std::to_string(p.textureCount));
+  }
+  if (pass.uniforms.size() != p.uniformBytes) {
+    return detail::drawError(ErrorCode::InvalidArgument, &p,
+                             std::to_string(pass.uniforms.size()) + " uniform bytes given, the pipeline's cbuffer has " +
+                                 std::to_string(p.uniformBytes));
+  }
+  VkDescriptorImageInfo images[detail::kMaxPassTextures];
+  for (size_t i = 0; i < pass.inputs.size(); ++i) {
+    const PassInput& in = pass.inputs[i];
+    if (in.texture == pass.target) {
+      return detail::drawError(ErrorCode::InvalidArgument, &p,
+                               "texture #" + std::to_string(in.texture.id) +
+                                   " is both the target and input " + std::to_string(i));
+    }
+    const TextureRec* t = s.findTexture(in.texture);
+    if (t == nullptr) {
+      return detail::drawError(ErrorCode::InvalidHandle, &p,
+                               "input " + std::to_string(i) + " (texture #" + std::to_string(in.texture.id) +
+                                   ") is not a live texture of this device");
+    }
+    if (in.filter != Filter::Nearest && in.filter != Filter::Linear) {
+      return detail::drawError(ErrorCode::InvalidArgument, &p, "input " + std::to_string(i) + " has an unknown filter");
+    }
+    constexpr VkFormatFeatureFlags kLinear = VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    const VkFormatFeatureFlags have = s.formatFeatures[detail::formatIndex(t->desc.format)];
+    if (in.filter == Filter::Linear && (have & kLinear) == 0) {  // build the message only on failure
+      return detail::checkFeatures(have, kLinear, t->desc.format,
+                                   "draw '" + p.debugName + "' input " + std::to_string(i) + " (Linear)")
+          .error();
+    }
+    images[i] = {s.samplers[static_cast<size_t>(in.filter)], t->view,
+                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  }
+
+  POSTFX_TRY(s.beginRecording());
+  POSTFX_TRY(s.ensureFramebuffer(target, p.renderPass));
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  if (p.uniformBytes > 0 || p.textureCount > 0) {
+    VkDeviceSize uniformOffset = 0;
+    if (p.uniformBytes > 0) {
+      auto off = s.allocateUniforms(pass.uniforms);
+      if (!off) return off.error();
+      uniformOffset = *off;
+    }
+    auto allocated = s.allocateDescriptorSet(p);
+    if (!allocated) return allocated.error();
+    set = *allocated;
+    const VkDescriptorBufferInfo ubo{s.uniforms.buffer, uniformOffset, p.uniformBytes};
+    VkWriteDescriptorSet writes[detail::kMaxPassTextures + 1];
+    uint32_t n = 0;
+    auto write = [&](uint32_t binding, VkDescriptorType type) -> VkWriteDescriptorSet& {
+      VkWriteDescriptorSet& w = writes[n++];
+      w = VkWriteDescriptorSet{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      w.dstSet = set;
+      w.dstBinding = binding;
+      w.descriptorCount = 1;
+      w.descriptorType = type;
+      return w;
+    };
+    if (p.uniformBytes > 0) write(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER).pBufferInfo = &ubo;
+    for (uint32_t i = 0; i < p.textureCount; ++i) {
+      write(1 + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER).pImageInfo = &images[i];
+    }
+    vkUpdateDescriptorSets(s.device, n, writes, 0, nullptr);
+  }
+
+  VkRenderPassBeginInfo rb{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  rb.renderPass = p.renderPass;
+  rb.framebuffer = target.framebuffer;
+  rb.renderArea = {{0, 0}, {target.desc.width, target.desc.height}};
+  vkCmdBeginRenderPass(s.cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(s.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+  const VkViewport vp{0.0f, 0.0f, static_cast<float>(target.desc.width),
+                      static_cast<float>(target.desc.height), 0.0f, 1.0f};
+  vkCmdSetViewport(s.cmd, 0, 1, &vp);
+  vkCmdSetScissor(s.cmd, 0, 1, &rb.renderArea);
+  if (set != VK_NULL_HANDLE) {
+    vkCmdBindDescriptorSets(s.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+  }
+  vkCmdDraw(s.cmd, 3, 1, 0, 0);
+  vkCmdEndRenderPass(s.cmd);
+  return okStatus();
+}
+
+}  // namespace postfx::vulkan

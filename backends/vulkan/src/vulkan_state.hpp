@@ -1,0 +1,147 @@
+// The private state of one VulkanDevice: every Vulkan object it holds, the
+// handle tables, and the per-submission resources (command buffer, uniform
+// ring, descriptor pools, deferred releases). Each src/vulkan_*.cpp implements
+// one part of it; nothing here is global.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <unordered_map>
+#include <vector>
+
+#include "postfx/device.hpp"
+#include "vulkan_formats.hpp"
+#include "vulkan_memory.hpp"
+
+namespace postfx::vulkan::detail {
+
+// A Vulkan handle as the uint64_t debug-utils wants (pointer or integer handles).
+template <typename T>
+uint64_t handleBits(T h) {
+  if constexpr (std::is_pointer_v<T>) {
+    return reinterpret_cast<uintptr_t>(h);
+  } else {
+    return static_cast<uint64_t>(h);
+  }
+}
+
+// Bindings 1..16 stay below the sampler shift (17) of the project's glslang flags.
+inline constexpr uint32_t kMaxPassTextures = 16;
+
+struct TextureRec {
+  TextureDesc desc;
+  VkFormat vkFormat = VK_FORMAT_UNDEFINED;
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;  // null for imported images
+  VkImageView view = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;   // cached for framebufferPass
+  VkRenderPass framebufferPass = VK_NULL_HANDLE;
+  bool imported = false;
+};
+
+struct PipelineRec {
+  uint32_t textureCount = 0;
+  uint32_t uniformBytes = 0;
+  Format targetFormat = Format::RGBA8_UNORM;
+  std::string debugName;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkRenderPass renderPass = VK_NULL_HANDLE;  // shared, owned by State::renderPasses
+};
+
+// Objects whose release waits for the submission that may still use them.
+struct Garbage {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+  HostBuffer buffer;
+};
+
+struct DescriptorPoolRec {
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  uint32_t setsLeft = 0;
+  uint32_t uniformsLeft = 0;
+  uint32_t samplersLeft = 0;
+};
+inline constexpr uint32_t kPoolSets = 256;
+inline constexpr uint32_t kPoolUniforms = 256;
+inline constexpr uint32_t kPoolSamplers = 1024;
+
+struct State {
+  State() = default;
+  State(const State&) = delete;
+  State& operator=(const State&) = delete;
+  ~State();
+
+  // --- API objects (owned only when ownsDevice) ---
+  bool ownsDevice = false;
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  PFN_vkDestroyDebugUtilsMessengerEXT destroyMessenger = nullptr;
+  PFN_vkSetDebugUtilsObjectNameEXT setObjectName = nullptr;  // headless only
+  VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queueFamily = 0;
+
+  VkPhysicalDeviceProperties props{};
+  VkPhysicalDeviceMemoryProperties memProps{};
+  std::array<VkFormatFeatureFlags, kFormatCount> formatFeatures{};
+  DeviceInfo info;
+  std::vector<std::string> messages;
+
+  // --- per-device objects postfx always owns ---
+  VkCommandPool commandPool = VK_NULL_HANDLE;
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  bool recording = false;   // cmd is in the recording state
+  bool inFlight = false;    // submitted and not yet waited for (only after a failed wait)
+  std::array<VkSampler, 2> samplers{};  // indexed by Filter
+  std::array<VkRenderPass, kFormatCount> renderPasses{};  // one per target format, lazily
+
+  std::unordered_map<uint32_t, TextureRec> textures;
+  std::unordered_map<uint32_t, PipelineRec> pipelines;
+  uint32_t nextTextureId = 1;
+  uint32_t nextPipelineId = 1;
+
+  HostBuffer staging;    // upload source, grows only when too small
+  HostBuffer readback;   // download destination, grows only when too small
+  HostBuffer uniforms;   // persistently mapped ring, reset after each submission
+  VkDeviceSize uniformOffset = 0;
+  std::vector<DescriptorPoolRec> descriptorPools;  // reset after each submission
+  size_t descriptorPoolIndex = 0;
+  std::vector<Garbage> garbage;                    // released after each submission
+
+  // --- vulkan_device.cpp ---
+  Status initCommon();            // properties, features, command pool, fence, samplers
+  Status beginRecording();        // begins the command buffer unless already recording
+  Status submitAndWait(const char* caller);  // no-op when nothing is recorded
+  void retire(Garbage g);         // releases now, or after the submission when recording
+  void release(Garbage& g);
+  void nameObject(VkObjectType type, uint64_t handle, const std::string& name) const;
+
+  // --- vulkan_textures.cpp ---
+  const TextureRec* findTexture(TextureHandle h) const;
+  Status ensureFramebuffer(TextureRec& tex, VkRenderPass pass);
+
+  // --- vulkan_pipelines.cpp ---
+  Result<VkRenderPass> renderPassFor(Format f);
+
+  // --- vulkan_passes.cpp ---
+  Result<VkDescriptorSet> allocateDescriptorSet(const PipelineRec& p);
+  Result<VkDeviceSize> allocateUniforms(std::span<const uint8_t> bytes);
+  void resetFrameResources();     // after a completed submission
+};
+
+}  // namespace postfx::vulkan::detail

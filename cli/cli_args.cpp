@@ -1,0 +1,86 @@
+#include "cli_args.hpp"
+
+namespace postfx::cli {
+
+const char* usage() {
+  return "usage:\n"
+         "  postfx apply [--backend vulkan|gl] [--effect NAME[:key=value...]]... [--effects-dir DIR]...\n"
+         "               [--format rgba8|rgba8_srgb|rgba16f|rgba32f] IN.png|IN.hdr OUT.png\n"
+         "  postfx list [--effects-dir DIR]...\n"
+         "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n";
+}
+
+Result<EffectArg> parseEffectArg(const std::string& text) {
+  EffectArg arg;
+  size_t start = 0;
+  size_t colon = text.find(':');
+  arg.name = text.substr(0, colon);
+  if (arg.name.empty()) return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': missing effect name");
+  while (colon != std::string::npos) {
+    start = colon + 1;
+    colon = text.find(':', start);
+    const std::string kv = text.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
+    const size_t eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
+      return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': expected key=value, got '" + kv + "'");
+    arg.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  return arg;
+}
+
+Result<Args> parseArgs(int argc, char** argv) {
+  Args a;
+  if (argc < 2) return makeError(ErrorCode::InvalidArgument, "missing command (apply, list)");
+  a.command = argv[1];
+  if (a.command == "help" || a.command == "--help" || a.command == "-h") {
+    a.command = "help";
+    return a;
+  }
+  if (a.command != "apply" && a.command != "list")
+    return makeError(ErrorCode::InvalidArgument, "unknown command '" + a.command + "' (apply, list)");
+  std::vector<std::string> positional;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* flag) -> Result<std::string> {
+      if (i + 1 >= argc) return makeError(ErrorCode::InvalidArgument, std::string(flag) + " needs a value");
+      return std::string(argv[++i]);
+    };
+    if (arg == "--backend") {
+      auto v = value("--backend");
+      if (!v) return v.error();
+      if (*v != "vulkan" && *v != "gl")
+        return makeError(ErrorCode::InvalidArgument, "--backend '" + *v + "': expected vulkan or gl");
+      a.backend = *v;
+    } else if (arg == "--effect") {
+      auto v = value("--effect");
+      if (!v) return v.error();
+      auto e = parseEffectArg(*v);
+      if (!e) return e.error();
+      a.effects.push_back(*e);
+    } else if (arg == "--effects-dir") {
+      auto v = value("--effects-dir");
+      if (!v) return v.error();
+      a.searchPaths.push_back(*v);
+    } else if (arg == "--format") {
+      auto v = value("--format");
+      if (!v) return v.error();
+      a.outputFormat = *v;
+    } else if (arg.rfind("--", 0) == 0) {
+      return makeError(ErrorCode::InvalidArgument, "unknown option '" + arg + "'");
+    } else {
+      positional.push_back(arg);
+    }
+  }
+  if (a.command == "apply") {
+    if (positional.size() != 2)
+      return makeError(ErrorCode::InvalidArgument, "apply takes IN and OUT image paths, got " +
+                                                       std::to_string(positional.size()) + " path(s)");
+    a.input = positional[0];
+    a.output = positional[1];
+  } else if (!positional.empty()) {
+    return makeError(ErrorCode::InvalidArgument, "list takes no paths, got '" + positional[0] + "'");
+  }
+  return a;
+}
+
+}  // namespace postfx::cli

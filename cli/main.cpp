@@ -1,0 +1,103 @@
+// postfx: apply effect chains to image files, list the effects.
+#include <algorithm>
+#include <iostream>
+
+#include "cli_args.hpp"
+#include "headless_device.hpp"
+#include "postfx/chain.hpp"
+#include "postfx/support/image_io.hpp"
+
+using namespace postfx;
+
+namespace {
+
+int fail(const Error& e) {
+  std::cerr << "postfx: " << e.describe() << "\n";
+  return 1;
+}
+
+int list(Registry& registry) {
+  for (const EffectSummary& e : registry.available()) {
+    std::cout << e.name << " — " << e.description << (e.origin == "built-in" ? "" : " [" + e.origin + "]") << "\n";
+    for (const ParamDesc& p : e.params) {
+      std::cout << "    " << p.name << " : " << toString(p.type) << " = "
+                << toString(toValue(p, p.defaultValue));
+      if (p.type == ParamType::Enum) {
+        std::cout << "  {";
+        for (size_t i = 0; i < p.choices.size(); ++i) std::cout << (i ? "|" : "") << p.choices[i];
+        std::cout << "}";
+      } else if (p.type != ParamType::Bool) {
+        std::cout << "  [" << p.min[0] << ", " << p.max[0] << "]";
+      }
+      if (!p.description.empty()) std::cout << "  " << p.description;
+      std::cout << "\n";
+    }
+  }
+  return 0;
+}
+
+int apply(const cli::Args& args, Registry& registry) {
+  std::optional<Format> outFormat;
+  if (!args.outputFormat.empty()) {
+    outFormat = parseFormat(args.outputFormat);
+    if (!outFormat)
+      return fail(makeError(ErrorCode::InvalidArgument, "--format '" + args.outputFormat + "': expected rgba8, rgba8_srgb, rgba16f or rgba32f"));
+  }
+  auto image = support::loadImage(args.input);
+  if (!image) return fail(image.error());
+  auto headless = cli::createHeadless(args.backend);
+  if (!headless) return fail(headless.error());
+  Device& device = (*headless)->device();
+  ChainOptions options;
+  options.outputFormat = outFormat;
+  Chain chain(device, registry, options);
+  for (const cli::EffectArg& e : args.effects) {
+    // Parameters are parsed against the effect's own declarations.
+    auto def = registry.load(e.name);
+    if (!def) return fail(def.error());
+    ParamOverrides overrides;
+    for (const auto& [key, text] : e.params) {
+      const auto& params = (*def)->desc.params;
+      auto it = std::find_if(params.begin(), params.end(), [&](const ParamDesc& p) { return p.name == key; });
+      if (it == params.end())
+        return fail(makeError(ErrorCode::UnknownParameter, "effect '" + e.name + "' has no parameter '" + key + "'"));
+      auto v = parseParamText(*it, text);
+      if (!v) return fail(v.error());
+      overrides.emplace_back(key, *v);
+    }
+    auto h = chain.insert(e.name, overrides);
+    if (!h) return fail(h.error());
+  }
+  auto input = device.createTexture({image->width, image->height, image->format});
+  if (!input) return fail(input.error());
+  if (auto s = device.upload(*input, image->bytes); !s) return fail(s.error());
+  auto output = chain.apply({*input, 0.0, 0.0});
+  if (!output) return fail(output.error());
+  auto desc = device.describe(*output);
+  if (!desc) return fail(desc.error());
+  Image result(desc->width, desc->height, desc->format);
+  if (auto s = device.download(*output, result.bytes); !s) return fail(s.error());
+  device.destroyTexture(*input);
+  if (auto s = support::savePng(args.output, result); !s) return fail(s.error());
+  std::cout << "postfx: " << args.input << " → " << args.output << " (" << args.backend << ", "
+            << chain.size() << " effect" << (chain.size() == 1 ? "" : "s") << ")\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  auto args = cli::parseArgs(argc, argv);
+  if (!args) {
+    std::cerr << "postfx: " << args.error().message << "\n" << cli::usage();
+    return 2;
+  }
+  if (args->command == "help") {
+    std::cout << cli::usage();
+    return 0;
+  }
+  Registry registry = Registry::withBuiltins();
+  for (const auto& dir : args->searchPaths) registry.addSearchPath(dir);
+  if (args->command == "list") return list(registry);
+  return apply(*args, registry);
+}

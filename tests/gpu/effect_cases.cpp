@@ -1,0 +1,50 @@
+#include "gpu/effect_cases.hpp"
+
+#include "postfx/support/test_images.hpp"
+
+namespace postfx::testing {
+
+const std::vector<EffectCase>& effectCases() {
+  using namespace reference;
+  static const std::vector<EffectCase> cases = [] {
+    std::vector<EffectCase> c;
+    c.push_back({"monochrome_rec709", {{"monochrome", {}}}, [](const PixelsD& in) { return monochrome(in, {}); }});
+    c.push_back({"monochrome_rec601", {{"monochrome", {{"weights", std::string("rec601")}}}},
+                 [](const PixelsD& in) { MonochromeParams p; p.weights = "rec601"; return monochrome(in, p); }});
+    c.push_back({"monochrome_green_on_black",
+                 {{"monochrome", {{"tint_light", std::array<double, 3>{0.2, 1.0, 0.2}}}}},
+                 [](const PixelsD& in) {
+                   MonochromeParams p;
+                   p.tintLight[0] = 0.2, p.tintLight[2] = 0.2;
+                   return monochrome(in, p);
+                 }});
+    c.push_back({"sepia_yiq", {{"sepia", {}}}, [](const PixelsD& in) { return sepia(in, {}); }});
+    c.push_back({"sepia_yiq_linear", {{"sepia", {{"domain", std::string("linear")}}}},
+                 [](const PixelsD& in) { SepiaParams p; p.domain = "linear"; return sepia(in, p); }});
+    c.push_back({"sepia_lut", {{"sepia", {{"method", std::string("lut")}}}},
+                 [](const PixelsD& in) { SepiaParams p; p.method = "lut"; return sepia(in, p); }});
+    c.push_back({"sepia_lut_cool", {{"sepia", {{"method", std::string("lut")}, {"i", -0.1}, {"q", 0.15}}}},
+                 [](const PixelsD& in) {
+                   SepiaParams p;
+                   p.method = "lut", p.i = -0.1, p.q = 0.15;
+                   return sepia(in, p);
+                 }});
+    c.push_back({"sepia_then_monochrome", {{"sepia", {}}, {"monochrome", {}}},
+                 [](const PixelsD& in) { return monochrome(sepia(in, {}), {}); }});
+    return c;
+  }();
+  return cases;
+}
+
+std::vector<InputImage> inputsFor(Format format) {
+  std::vector<InputImage> in;
+  in.push_back({"gradient", support::gradient(256, 64)});
+  in.push_back({"noise", support::noise(97, 61, 7)});
+  in.push_back({"photo", support::photoLike(128, 96, isFloat(format) ? 6.0 : 1.0)});
+  in.push_back({"odd_1x1", support::noise(1, 1, 3)});
+  in.push_back({"odd_3x517", support::gradient(3, 517)});
+  if (isFloat(format)) in.push_back({"hdr_ramp", support::hdrRamp(128, 32, 16.0)});
+  return in;
+}
+
+}  // namespace postfx::testing

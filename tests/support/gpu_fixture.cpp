@@ -1,0 +1,65 @@
+#include "support/gpu_fixture.hpp"
+
+namespace postfx::testing {
+
+Registry& testRegistry() {
+  static Registry registry = [] {
+    Registry r = Registry::withBuiltins();
+    r.addSearchPath(POSTFX_TEST_EFFECTS_DIR);
+    return r;
+  }();
+  return registry;
+}
+
+Image roundTrip(Device& device, const Image& input) {
+  auto tex = device.createTexture({input.width, input.height, input.format});
+  if (!tex) {
+    ADD_FAILURE() << tex.error().describe();
+    return {};
+  }
+  Image out(input.width, input.height, input.format);
+  auto up = device.upload(*tex, input.bytes);
+  auto down = device.download(*tex, out.bytes);
+  device.destroyTexture(*tex);
+  if (!up || !down) {
+    ADD_FAILURE() << (!up ? up.error().describe() : down.error().describe());
+    return {};
+  }
+  return out;
+}
+
+Image runChain(Device& device, Registry& registry, const Image& input, const std::vector<EffectStep>& steps,
+               std::optional<Format> outputFormat) {
+  ChainOptions options;
+  options.outputFormat = outputFormat;
+  Chain chain(device, registry, options);
+  for (const auto& step : steps) {
+    auto h = chain.insert(step.name, step.params);
+    if (!h) {
+      ADD_FAILURE() << "insert " << step.name << ": " << h.error().describe();
+      return {};
+    }
+  }
+  auto tex = device.createTexture({input.width, input.height, input.format});
+  if (!tex) {
+    ADD_FAILURE() << tex.error().describe();
+    return {};
+  }
+  Image out;
+  if (auto up = device.upload(*tex, input.bytes); !up) {
+    ADD_FAILURE() << up.error().describe();
+  } else if (auto result = chain.apply({*tex, 0.0, 0.0}); !result) {
+    ADD_FAILURE() << "apply: " << result.error().describe();
+  } else {
+    auto desc = device.describe(*result);
+    out = Image(desc->width, desc->height, desc->format);
+    if (auto down = device.download(*result, out.bytes); !down) {
+      ADD_FAILURE() << down.error().describe();
+      out = {};
+    }
+  }
+  device.destroyTexture(*tex);
+  return out;
+}
+
+}  // namespace postfx::testing

@@ -1,0 +1,48 @@
+// Shared pieces of the GPU tests: a fixture that fails on any debug-layer
+// message, and helpers that run a chain on a CPU image.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "postfx/chain.hpp"
+#include "postfx/image.hpp"
+#include "support/gpu_backends.hpp"
+
+namespace postfx::testing {
+
+// Fails the current test if the backend reported validation / KHR_debug
+// messages while it ran.
+class DebugMessageGuard {
+ public:
+  explicit DebugMessageGuard(TestBackend& backend) : backend_(backend), seen_(backend.debugMessages().size()) {}
+  ~DebugMessageGuard() {
+    const auto messages = backend_.debugMessages();
+    for (size_t i = seen_; i < messages.size(); ++i) ADD_FAILURE() << "debug message: " << messages[i];
+  }
+
+ private:
+  TestBackend& backend_;
+  size_t seen_;
+};
+
+struct EffectStep {
+  std::string name;
+  ParamOverrides params;
+};
+
+// Uploads `input`, applies the chain of `steps`, downloads the output.
+// Any error fails the test and returns an empty image.
+Image runChain(Device& device, Registry& registry, const Image& input, const std::vector<EffectStep>& steps,
+               std::optional<Format> outputFormat = std::nullopt);
+
+// Upload then download, no pass.
+Image roundTrip(Device& device, const Image& input);
+
+// The registry every GPU test uses: built-ins plus tests/effects/.
+Registry& testRegistry();
+
+}  // namespace postfx::testing
