@@ -23,6 +23,14 @@ add_custom_command(
   DEPFILE ${gen}/fullscreen_vs.cpp.d
   COMMENT "postfx-shaderc: full-screen vertex shader")
 list(APPEND generated_sources ${gen}/fullscreen_vs.cpp)
+add_custom_command(
+  OUTPUT ${gen}/position_only_vs.cpp
+  COMMAND postfx-shaderc vertex ${CMAKE_CURRENT_SOURCE_DIR}/common/position_only_vs.hlsl
+          positionOnlyVertexShader ${gen}/position_only_vs.cpp ${gen}/position_only_vs.cpp.d ${include_dir}
+  DEPENDS postfx-shaderc ${CMAKE_CURRENT_SOURCE_DIR}/common/position_only_vs.hlsl
+  DEPFILE ${gen}/position_only_vs.cpp.d
+  COMMENT "postfx-shaderc: position-only vertex shader")
+list(APPEND generated_sources ${gen}/position_only_vs.cpp)
 
 set(catalogue_decls "")
 set(catalogue_list "")

@@ -14,3 +14,4 @@ VSOut main(uint id : SV_VertexID) {
   o.position = float4(p * 2.0 - 1.0, 0.0, 1.0);
   return o;
 }
+

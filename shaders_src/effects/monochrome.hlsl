@@ -3,8 +3,8 @@
 #include "postfx/color.hlsli"
 
 cbuffer Params : register(b0) {
-  int weights;        // 0 = rec709 on linear light, 1 = rec601 on display-encoded values
   float3 tint_dark;
+  int weights;        // 0 = rec709 on linear light, 1 = rec601 on display-encoded values
   float3 tint_light;
 };
 

@@ -29,8 +29,9 @@ const std::vector<EffectCase>& effectCases() {
                    p.method = "lut", p.i = -0.1, p.q = 0.15;
                    return sepia(in, p);
                  }});
+    // Between effects the chain stores RGBA16F (ChainOptions::intermediateFormat).
     c.push_back({"sepia_then_monochrome", {{"sepia", {}}, {"monochrome", {}}},
-                 [](const PixelsD& in) { return monochrome(sepia(in, {}), {}); }});
+                 [](const PixelsD& in) { return monochrome(decode(encode(sepia(in, {}), Format::RGBA16F)), {}); }});
     return c;
   }();
   return cases;

@@ -13,7 +13,7 @@ ShaderSource fragment(std::string text, std::string path = "test.hlsl") {
 }
 
 const char* kGood = R"(
-cbuffer Params : register(b0) { float gain; float3 tint; int mode; };
+cbuffer Params : register(b0) { float3 tint; float gain; int mode; };
 Texture2D source : register(t0);
 Texture2D lut : register(t1);
 SamplerState smp : register(s0);
@@ -29,11 +29,11 @@ TEST(Compiler, CompilesHlslAndReflectsTheCbuffer) {
   EXPECT_FALSE(r->spirv.empty());
   const auto& refl = r->reflection;
   ASSERT_EQ(refl.uniforms.size(), 3u);
-  EXPECT_EQ(refl.uniforms[0].name, "gain");
+  EXPECT_EQ(refl.uniforms[0].name, "tint");
   EXPECT_EQ(refl.uniforms[0].offset, 0u);
-  EXPECT_EQ(refl.uniforms[1].name, "tint");
-  EXPECT_EQ(refl.uniforms[1].offset, 4u) << "HLSL packing: a float3 fits after a float in one register";
-  EXPECT_EQ(refl.uniforms[1].type, UniformType::Float3);
+  EXPECT_EQ(refl.uniforms[0].type, UniformType::Float3);
+  EXPECT_EQ(refl.uniforms[1].name, "gain");
+  EXPECT_EQ(refl.uniforms[1].offset, 12u) << "HLSL packing: a float fills the float3's register";
   EXPECT_EQ(refl.uniforms[2].offset, 16u);
   EXPECT_EQ(refl.uniforms[2].type, UniformType::Int);
   EXPECT_EQ(refl.textureSlots, 2u);
@@ -93,6 +93,16 @@ float4 main(float2 uv : TEXCOORD0) : SV_Target { return float4(gain, 0, 0, 1); }
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::BindingError);
   std::cout << "  error seen: " << r.error().describe() << "\n";
+}
+
+TEST(Compiler, LintRejectsCbufferLayoutsGlslCannotExpress) {
+  auto r = compileShader(fragment(R"(
+cbuffer Params : register(b0) { float gain; float3 tint; };
+float4 main(float2 uv : TEXCOORD0) : SV_Target { return float4(tint * gain, 1); })"));
+  ASSERT_FALSE(r.ok());
+  std::cout << "  error seen: " << r.error().describe() << "\n";
+  EXPECT_EQ(r.error().code, ErrorCode::BindingError);
+  EXPECT_NE(r.error().message.find("'tint'"), std::string::npos);
 }
 
 TEST(Compiler, LintRejectsTextureRegistersPastTheLimit) {

@@ -87,7 +87,7 @@ TEST(EffectFile, ReservedParameterNamesAreRefused) {
 
 TEST(Registry, FindsEffectFilesOnTheSearchPath) {
   static const uint32_t vs[1] = {0};
-  Registry registry(vs);
+  Registry registry(vs, vs);
   registry.addSearchPath(kEffectsDir);
   auto def = registry.load("copy");
   ASSERT_TRUE(def.ok()) << def.error().describe();

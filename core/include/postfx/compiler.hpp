@@ -36,7 +36,7 @@ struct ShaderSource {
   std::string text;
   ShaderLanguage language = ShaderLanguage::Hlsl;
   ShaderStage stage = ShaderStage::Fragment;
-  std::string entry = "main";
+  std::string entry = "main";  // the entry function; also the SPIR-V entry point's name
 };
 
 struct CompileOptions {
@@ -59,6 +59,7 @@ struct ShaderReflection {
   std::vector<UniformMember> uniforms;  // members in declaration order
   uint32_t textureSlots = 0;            // 1 + highest tN used (0 if none)
   std::vector<std::string> textureNames;  // by slot; "" where unused
+  bool readsTexcoord = false;             // fragment: declares the TEXCOORD0 input
 };
 
 struct CompiledShader {

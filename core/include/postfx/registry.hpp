@@ -32,7 +32,10 @@ struct EffectSummary {
 class Registry {
  public:
   // A registry with no effects and no search path (see withBuiltins()).
-  explicit Registry(std::span<const uint32_t> vertexSpirv);
+  // `vertexSpirv`: the full-screen vertex shader writing TEXCOORD0;
+  // `positionOnlySpirv`: the same without it, for passes that read only
+  // SV_Position (so no stage writes what the next does not read).
+  Registry(std::span<const uint32_t> vertexSpirv, std::span<const uint32_t> positionOnlySpirv);
   // The built-in catalogue, no search path.
   static Registry withBuiltins();
 
@@ -52,14 +55,17 @@ class Registry {
   // Definitions are cached per resolved file; compiling happens on first load.
   Result<std::shared_ptr<const EffectDefinition>> load(std::string_view nameOrPath);
 
-  // The full-screen vertex shader every pass uses.
-  std::span<const uint32_t> vertexShader() const { return vertexSpirv_; }
+  // The full-screen vertex shader for a pass (see the constructor).
+  std::span<const uint32_t> vertexShader(bool writesTexcoord) const {
+    return writesTexcoord ? vertexSpirv_ : positionOnlySpirv_;
+  }
 
  private:
   Result<std::shared_ptr<const EffectDefinition>> loadBuiltin(const BuiltinEffect& builtin);
   Result<std::shared_ptr<const EffectDefinition>> loadFile(const std::filesystem::path& path);
 
   std::span<const uint32_t> vertexSpirv_;
+  std::span<const uint32_t> positionOnlySpirv_;
   std::vector<BuiltinEffect> builtins_;
   std::vector<std::filesystem::path> searchPath_;
   std::map<std::string, std::shared_ptr<const EffectDefinition>> cache_;

@@ -10,6 +10,7 @@
 namespace postfx::builtin {
 
 std::span<const uint32_t> fullscreenVertexShader();
+std::span<const uint32_t> positionOnlyVertexShader();
 std::vector<BuiltinEffect> catalogue();
 
 }  // namespace postfx::builtin

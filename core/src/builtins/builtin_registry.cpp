@@ -7,7 +7,7 @@
 namespace postfx {
 
 Registry Registry::withBuiltins() {
-  Registry registry(builtin::fullscreenVertexShader());
+  Registry registry(builtin::fullscreenVertexShader(), builtin::positionOnlyVertexShader());
   for (const BuiltinEffect& effect : builtin::catalogue()) registry.addBuiltin(effect);
   return registry;
 }

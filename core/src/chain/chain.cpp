@@ -107,7 +107,7 @@ Result<PipelineHandle> Chain::pipelineFor(Instance& inst, size_t passIndex, Form
   if (slot) return slot;
   const CompiledPass& cp = inst.def->passes[passIndex];
   PipelineDesc desc;
-  desc.vertexSpirv = registry_.vertexShader();
+  desc.vertexSpirv = registry_.vertexShader(cp.reflection.readsTexcoord);
   desc.fragmentSpirv = cp.spirv;
   desc.fragmentEntry = cp.desc.entry;
   desc.textureCount = uint32_t(cp.desc.inputs.size());

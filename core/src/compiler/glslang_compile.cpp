@@ -92,7 +92,6 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
     shader.setShiftBinding(glslang::EResTexture, 1);
     shader.setShiftBinding(glslang::EResSampler, 17);
     shader.setHlslIoMapping(true);
-    shader.setEnvTargetHlslFunctionality1();
   }
 
   const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules |

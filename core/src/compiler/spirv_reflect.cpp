@@ -55,6 +55,7 @@ Result<ShaderReflection> reflectShader(const std::vector<uint32_t>& spirv) {
         out.uniforms.push_back(std::move(m));
       }
     }
+    out.readsTexcoord = !resources.stage_inputs.empty();
     for (const auto& image : resources.sampled_images) {
       const uint32_t binding = compiler.get_decoration(image.id, spv::DecorationBinding);
       if (binding < 1 || binding > kMaxTextureSlots) continue;  // lint reports it
@@ -95,6 +96,25 @@ Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const st
     for (const auto& ubo : r.uniform_buffers) {
       if (!checkSet(ubo) || compiler.get_decoration(ubo.id, spv::DecorationBinding) != 0)
         return bindingError(path, "cbuffer '" + ubo.name + "' must be at register(b0), space0");
+    }
+    for (const auto& ubo : r.uniform_buffers) {
+      // Members must sit where std140 would put them too, or the GL GLSL path
+      // (SPIRV-Cross) cannot express the block: vec2 on 8 bytes, vec3/vec4 on 16.
+      const auto& type = compiler.get_type(ubo.base_type_id);
+      for (uint32_t i = 0; i < type.member_types.size(); ++i) {
+        const auto& mt = compiler.get_type(type.member_types[i]);
+        const std::string name = compiler.get_member_name(ubo.base_type_id, i);
+        if (uniformTypeOf(mt) == UniformType::Other)
+          return bindingError(path, "cbuffer member '" + name + "': parameters are scalars or vectors "
+                                    "(float, float2..4, int, uint, bool), not arrays, matrices or structs");
+        const uint32_t offset = compiler.type_struct_member_offset(type, i);
+        const uint32_t align = mt.vecsize == 1 ? 4 : mt.vecsize == 2 ? 8 : 16;
+        if (offset % align != 0)
+          return bindingError(path, "cbuffer member '" + name + "' lands at offset " + std::to_string(offset) +
+                                    ", which GLSL's std140 cannot express (a " + std::to_string(mt.vecsize) +
+                                    "-vector needs a multiple of " + std::to_string(align) +
+                                    "): reorder the members, e.g. put float3/float4 first");
+      }
     }
     for (const auto& image : r.sampled_images) {
       const uint32_t binding = compiler.get_decoration(image.id, spv::DecorationBinding);

@@ -22,7 +22,8 @@ bool looksLikePath(std::string_view s) {
 
 }  // namespace
 
-Registry::Registry(std::span<const uint32_t> vertexSpirv) : vertexSpirv_(vertexSpirv) {}
+Registry::Registry(std::span<const uint32_t> vertexSpirv, std::span<const uint32_t> positionOnlySpirv)
+    : vertexSpirv_(vertexSpirv), positionOnlySpirv_(positionOnlySpirv) {}
 
 void Registry::addBuiltin(BuiltinEffect effect) { builtins_.push_back(std::move(effect)); }
 
