@@ -1,5 +1,6 @@
 // postfx: apply effect chains to image files, list the effects.
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 
 #include "cli_args.hpp"
@@ -43,6 +44,8 @@ int apply(const cli::Args& args, Registry& registry) {
     if (!outFormat)
       return fail(makeError(ErrorCode::InvalidArgument, "--format '" + args.outputFormat + "': expected rgba8, rgba8_srgb, rgba16f or rgba32f"));
   }
+  if (std::filesystem::path(args.output).extension() != ".png")
+    return fail(makeError(ErrorCode::WrongExtension, "'" + args.output + "': output images are written as .png"));
   auto image = support::loadImage(args.input);
   if (!image) return fail(image.error());
   auto headless = cli::createHeadless(args.backend);

@@ -57,3 +57,16 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "CrossBackend*"
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross")
 endif()
+
+# --- The command-line tool, run as a process --------------------------------
+if(POSTFX_BUILD_TOOLS AND POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
+  add_executable(postfx_cli_tests cli/cli_test.cpp)
+  target_link_libraries(postfx_cli_tests PRIVATE postfx_test_support GTest::gtest_main)
+  target_compile_definitions(postfx_cli_tests PRIVATE
+    POSTFX_CLI="$<TARGET_FILE:postfx>"
+    POSTFX_CLI_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_work"
+    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
+  add_dependencies(postfx_cli_tests postfx)
+  postfx_warnings(postfx_cli_tests)
+  gtest_discover_tests(postfx_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+endif()

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "postfx/color.hpp"
 
@@ -48,6 +49,18 @@ Status savePng(const std::string& path, const Image& image) {
   if (isFloat(image.format)) eightBit = encode(decode(image), Format::RGBA8_SRGB);
   if (!stbi_write_png(path.c_str(), int(image.width), int(image.height), 4, eightBit.bytes.data(),
                       int(image.width * 4)))
+    return makeError(ErrorCode::InvalidArgument, "cannot write '" + path + "'");
+  return okStatus();
+}
+
+Status saveHdr(const std::string& path, const Image& image) {
+  if (extensionOf(path) != ".hdr")
+    return makeError(ErrorCode::WrongExtension, "'" + path + "': Radiance images are written as .hdr");
+  const PixelsD p = decode(image);
+  std::vector<float> rgb(image.pixelCount() * 3);
+  for (size_t i = 0; i < image.pixelCount(); ++i)
+    for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = float(p.rgba[i * 4 + c]);
+  if (!stbi_write_hdr(path.c_str(), int(image.width), int(image.height), 3, rgb.data()))
     return makeError(ErrorCode::InvalidArgument, "cannot write '" + path + "'");
   return okStatus();
 }

@@ -17,4 +17,8 @@ Result<Image> loadImage(const std::string& path, bool srgb = true);
 // formats are clamped to [0,1] and sRGB-encoded (they hold linear light).
 Status savePng(const std::string& path, const Image& image);
 
+// Writes a Radiance .hdr (RGB, linear; alpha dropped) from a float image or
+// from 8-bit values decoded to linear.
+Status saveHdr(const std::string& path, const Image& image);
+
 }  // namespace postfx::support

@@ -1,0 +1,157 @@
+// The postfx command-line tool, run as a user would: images in and out, the
+// CPU reference as the oracle, one-line errors and non-zero exits.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "postfx/support/image_io.hpp"
+#include "postfx/support/test_images.hpp"
+#include "reference/reference_effects.hpp"
+#include "support/compare.hpp"
+
+namespace postfx::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  const std::string command = std::string(POSTFX_CLI) + " " + args + " 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), int(buffer.size()), pipe.get())) r.output += buffer.data();
+  const int status = pclose(pipe.release());
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(POSTFX_CLI_WORK_DIR) / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir_);
+    input_ = (dir_ / "in.png").string();
+    source_ = encode(support::photoLike(160, 90), Format::RGBA8_SRGB);
+    ASSERT_TRUE(support::savePng(input_, source_).ok());
+  }
+  fs::path dir_;
+  std::string input_;
+  Image source_;
+};
+
+// The CLI reads PNGs as sRGB, so shaders see linear light; the reference
+// starts from the exact decode of the file's codes.
+void expectMatches(const std::string& path, const PixelsD& reference) {
+  auto out = support::loadImage(path);
+  ASSERT_TRUE(out.ok()) << out.error().describe();
+  const Difference d = compare(*out, encode(reference, Format::RGBA8_SRGB));
+  std::cout << "  " << fs::path(path).filename().string() << " vs reference: " << describe(d) << "\n";
+  EXPECT_LE(d.maxLsb, 1.0);
+}
+
+TEST_F(CliTest, AppliesSepiaAndMonochromeOnBothBackendsWithinOneLsb) {
+  const PixelsD in = decode(source_);
+  for (const std::string backend : {"vulkan", "gl"}) {
+    const std::string sepia = (dir_ / ("sepia_" + backend + ".png")).string();
+    CliRun r = run("apply --backend " + backend + " --effect sepia:method=yiq " + input_ + " " + sepia);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    expectMatches(sepia, reference::sepia(in, {}));
+
+    const std::string lut = (dir_ / ("lut_" + backend + ".png")).string();
+    r = run("apply --backend " + backend + " --effect sepia:method=lut " + input_ + " " + lut);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    reference::SepiaParams lp;
+    lp.method = "lut";
+    expectMatches(lut, reference::sepia(in, lp));
+
+    const std::string mono = (dir_ / ("mono_" + backend + ".png")).string();
+    r = run("apply --backend " + backend + " --effect monochrome:weights=rec601 " + input_ + " " + mono);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    reference::MonochromeParams mp;
+    mp.weights = "rec601";
+    expectMatches(mono, reference::monochrome(in, mp));
+  }
+  // Same bytes from both backends.
+  for (const std::string name : {"sepia", "lut", "mono"}) {
+    auto a = support::loadImage((dir_ / (name + "_vulkan.png")).string());
+    auto b = support::loadImage((dir_ / (name + "_gl.png")).string());
+    ASSERT_TRUE(a.ok() && b.ok());
+    EXPECT_EQ(a->bytes, b->bytes) << name;
+  }
+}
+
+TEST_F(CliTest, ChainsInTheOrderGiven) {
+  const std::string out = (dir_ / "chain.png").string();
+  CliRun r = run("apply --effect sepia --effect monochrome " + input_ + " " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto img = support::loadImage(out);
+  ASSERT_TRUE(img.ok());
+  const PixelsD p = decode(*img);
+  for (size_t i = 0; i < p.rgba.size(); i += 4) {
+    ASSERT_EQ(p.rgba[i], p.rgba[i + 1]) << "monochrome last: grey output";
+  }
+}
+
+TEST_F(CliTest, ReadsRadianceHdr) {
+  const std::string hdr = (dir_ / "in.hdr").string();
+  // Written by the test through stb's writer: a float image above 1.0.
+  const Image src = encode(support::hdrRamp(64, 16, 4.0), Format::RGBA32F);
+  ASSERT_TRUE(std::filesystem::exists(dir_));
+  ASSERT_TRUE(support::saveHdr(hdr, src).ok());
+  const std::string out = (dir_ / "hdr.png").string();
+  CliRun r = run("apply --effect monochrome " + hdr + " " + out);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST(CliErrors, ListShowsEffectsAndParameters) {
+  CliRun r = run("list");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.output.find("sepia"), std::string::npos);
+  EXPECT_NE(r.output.find("method : enum = yiq"), std::string::npos);
+  EXPECT_NE(r.output.find("monochrome"), std::string::npos);
+}
+
+void expectOneLineError(const CliRun& r, int code, const std::string& needle) {
+  EXPECT_EQ(r.exitCode, code) << r.output;
+  const std::string first = r.output.substr(0, r.output.find('\n'));
+  std::cout << "  " << first << "\n";
+  EXPECT_EQ(first.rfind("postfx: ", 0), 0u) << r.output;
+  EXPECT_NE(first.find(needle), std::string::npos) << r.output;
+}
+
+TEST(CliErrors, BadArgumentsGetOneLineAndExit2) {
+  expectOneLineError(run(""), 2, "missing command");
+  expectOneLineError(run("render"), 2, "unknown command");
+  expectOneLineError(run("apply --backend d3d9 a.png b.png"), 2, "d3d9");
+  expectOneLineError(run("apply --effect sepia a.png"), 2, "IN and OUT");
+  expectOneLineError(run("apply --effect sepia:method a.png b.png"), 2, "key=value");
+  expectOneLineError(run("apply --colour a.png b.png"), 2, "--colour");
+}
+
+TEST(CliErrors, BadFilesAndEffectsGetOneLineAndExit1) {
+  const std::string dir = POSTFX_CLI_WORK_DIR;
+  fs::create_directories(dir);
+  const std::string png = dir + "/errors_in.png";
+  ASSERT_TRUE(support::savePng(png, encode(support::gradient(8, 8), Format::RGBA8_SRGB)).ok());
+  expectOneLineError(run("apply --effect sepia " + dir + "/absent.png " + dir + "/o.png"), 1, "does not exist");
+  expectOneLineError(run("apply --effect sepia " + dir + "/in.bmp " + dir + "/o.png"), 1, "WrongExtension");
+  expectOneLineError(run("apply --effect sepiaa " + png + " " + dir + "/o.png"), 1, "UnknownEffect");
+  expectOneLineError(run("apply --effect sepia:i=9 " + png + " " + dir + "/o.png"), 1, "OutOfRange");
+  expectOneLineError(run("apply --effect sepia:gamma=1 " + png + " " + dir + "/o.png"), 1, "gamma");
+  expectOneLineError(run("apply --effect sepia:i=warm " + png + " " + dir + "/o.png"), 1, "WrongType");
+  expectOneLineError(run("apply --effect sepia " + png + " " + dir + "/o.jpg"), 1, ".png");
+  const std::string broken = std::string(POSTFX_TEST_EFFECTS_DIR) + "/broken.pfx";
+  expectOneLineError(run("apply --effect " + broken + " " + png + " " + dir + "/o.png"), 1, "broken.hlsl:7:24");
+}
+
+}  // namespace
+}  // namespace postfx::testing
