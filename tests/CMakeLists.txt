@@ -29,7 +29,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     support/gpu_backends.cpp
     support/compare.cpp
     support/gpu_fixture.cpp
-    reference/reference_effects.cpp)
+    reference/reference_effects.cpp
+    reference/reference_blur.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -43,6 +44,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/effects_test.cpp
     gpu/cross_backend_test.cpp
     gpu/chain_errors_test.cpp
+    gpu/blur_test.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE
@@ -54,7 +56,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "${backend}." TEST_FILTER "*${backend}*"
       DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;${backend}")
   endforeach()
-  gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "CrossBackend*"
+  gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "*CrossBackend*"
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross")
 endif()
 

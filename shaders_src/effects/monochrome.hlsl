@@ -14,7 +14,7 @@ SamplerState source_sampler : register(s0);
 float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
   float4 c = source.Load(int3(position.xy, 0));
   float3 rgb = weights == 1 ? pfx_linear_to_srgb(c.rgb) : c.rgb;
-  float y = dot(weights == 1 ? PFX_REC601 : PFX_REC709, rgb);
+  float y = pfx_dot3(weights == 1 ? PFX_REC601 : PFX_REC709, rgb);
   float3 toned = tint_dark + (tint_light - tint_dark) * y;
   return float4(weights == 1 ? pfx_srgb_to_linear(toned) : toned, c.a);
 }

@@ -20,7 +20,7 @@ SamplerState tone_sampler : register(s1);
 float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
   float4 c = source.Load(int3(position.xy, 0));
   float3 rgb = domain == 0 ? pfx_linear_to_srgb(c.rgb) : c.rgb;
-  float y = dot(PFX_REC601, rgb);
+  float y = pfx_dot3(PFX_REC601, rgb);
   float3 toned;
   if (method == 0) {
     toned = max(y + float3(0.956 * i + 0.620 * q, -0.272 * i - 0.647 * q, -1.108 * i + 1.705 * q), 0.0);

@@ -27,8 +27,8 @@ TEST_P(CrossBackend, GlMatchesVulkan) {
       const Image a = runChain(vk.device(), testRegistry(), in, c.steps);
       const Image b = runChain(other.device(), testRegistry(), in, c.steps);
       const Difference d = compare(b, a);
-      std::cout << "  " << gl << " vs vulkan, " << c.id << " " << toString(format) << " " << input.id << ": "
-                << describe(d) << "\n";
+      std::cout << "  [cross] " << gl << " " << c.id << " " << toString(format) << " " << input.id << ": "
+                << describe(d) << " (vs vulkan)\n";
       EXPECT_EQ(d.nonFinite, 0u);
       if (!isFloat(format)) EXPECT_EQ(d.differingPixels, 0u) << input.id;
       else EXPECT_LE(d.maxUlpHalf, 1.0) << input.id;

@@ -57,7 +57,8 @@ TEST_P(EffectVsReference, MatchesWithinTolerance) {
     const PixelsD refPixels = c.reference(shaderView);
     const Image ref = encode(refPixels, format);
     const Difference d = compare(gpu, ref);
-    std::cout << "  " << c.id << " " << toString(format) << " " << input.id << ": " << describe(d) << "\n";
+    std::cout << "  [reference] " << backendId << " " << c.id << " " << toString(format) << " " << input.id << ": "
+              << describe(d) << "\n";
     EXPECT_EQ(d.nonFinite, 0u);
     if (!isFloat(format)) {
       EXPECT_LE(d.maxLsb, 1.0) << input.id;

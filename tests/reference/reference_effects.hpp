@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "postfx/image.hpp"
 #include "postfx/params.hpp"
@@ -24,5 +25,17 @@ struct SepiaParams {
   unsigned lutWidth = 256;        // the built-in's "tone" resource width
 };
 PixelsD sepia(const PixelsD& in, const SepiaParams& p);
+
+// Gaussian blur (EFFECTS.md §3.1): separable discrete convolution with
+// clamp-to-edge, all four channels, in double. Weights g1(i) = exp(-i²/2σ²) /
+// (√(2π)σ) for |i| <= ceil(k·σ) (k = 3 or 4), divided by their sum so the
+// truncated kernel sums to 1; σ < 1e-3 is the identity. The GPU's linear
+// (tap-pair) sampling is the same convolution in real arithmetic.
+struct GaussianBlurParams {
+  double sigma = 2.0;
+  std::string quality = "3sigma";  // 3sigma | 4sigma
+};
+std::vector<double> gaussianWeights(const GaussianBlurParams& p);  // index i + radius, i in [-radius, radius]
+PixelsD gaussianBlur(const PixelsD& in, const GaussianBlurParams& p);
 
 }  // namespace postfx::reference

@@ -74,9 +74,26 @@ std::unique_ptr<TestBackend> createTestBackend(const std::string& name, std::str
   return nullptr;
 }
 
-TestBackend& sharedBackend(const std::string& name) {
+namespace {
+
+std::map<std::string, std::unique_ptr<TestBackend>>& sharedBackends() {
   static std::map<std::string, std::unique_ptr<TestBackend>> backends;
-  auto& slot = backends[name];
+  return backends;
+}
+
+// Releases the shared backends when the tests end, before exit handlers run:
+// Mesa tears its own state down at exit, after which OSMesa calls crash.
+class ReleaseBackends final : public ::testing::Environment {
+ public:
+  void TearDown() override { sharedBackends().clear(); }
+};
+[[maybe_unused]] ::testing::Environment* const kReleaseBackends =
+    ::testing::AddGlobalTestEnvironment(new ReleaseBackends);
+
+}  // namespace
+
+TestBackend& sharedBackend(const std::string& name) {
+  auto& slot = sharedBackends()[name];
   if (!slot) {
     std::string error;
     slot = createTestBackend(name, error);

@@ -21,10 +21,15 @@ inline constexpr const char* kEffectFileExtension = ".pfx";
 
 // A texture the library generates for an effect from its parameters (e.g. the
 // sepia tone lookup). `generator` names a function in generators.hpp.
+// The texture is width × 1 texels of `format`: RGBA16F (the default) or
+// RGBA32F (optional .pfx key "format": "rgba32f", for data that needs fp32,
+// e.g. blur tap weights and sub-texel offsets). The generator always writes
+// floats; the chain converts them to the format on upload.
 struct ResourceDesc {
   std::string name;
   std::string generator;
-  uint32_t width = 256;  // the texture is width × 1, RGBA16F
+  uint32_t width = 256;
+  Format format = Format::RGBA16F;  // RGBA16F or RGBA32F only
 };
 
 struct PassInputDesc {

@@ -28,7 +28,8 @@ struct Chain::Instance {
     TextureHandle texture;
     const Generator* generator = nullptr;
     std::vector<float> texels;     // generator output, sized at insert
-    std::vector<uint8_t> upload;   // RGBA16F bytes, sized at insert
+    std::vector<uint8_t> upload;   // bytes in `format`, sized at insert
+    Format format = Format::RGBA16F;
     bool dirty = true;
   };
   std::vector<Resource> resources;
@@ -91,9 +92,13 @@ Status Chain::prepareResources(Instance& inst) {
   for (auto& r : inst.resources) {
     if (!r.dirty) continue;
     r.generator->generate(inst.def->desc, inst.values, r.texels);
-    for (size_t i = 0; i < r.texels.size(); ++i) {
-      const uint16_t h = floatToHalf(r.texels[i]);
-      std::memcpy(r.upload.data() + i * 2, &h, 2);
+    if (r.format == Format::RGBA32F) {
+      std::memcpy(r.upload.data(), r.texels.data(), r.upload.size());
+    } else {
+      for (size_t i = 0; i < r.texels.size(); ++i) {
+        const uint16_t h = floatToHalf(r.texels[i]);
+        std::memcpy(r.upload.data() + i * 2, &h, 2);
+      }
     }
     POSTFX_TRY(device_.upload(r.texture, r.upload));
     r.dirty = false;
@@ -147,8 +152,9 @@ Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverr
     Instance::Resource res;
     res.generator = findGenerator(r.generator);
     res.texels.assign(size_t(r.width) * 4, 0.0f);
-    res.upload.assign(size_t(r.width) * bytesPerPixel(Format::RGBA16F), 0);
-    auto tex = device_.createTexture({r.width, 1, Format::RGBA16F});
+    res.format = r.format;
+    res.upload.assign(size_t(r.width) * bytesPerPixel(r.format), 0);
+    auto tex = device_.createTexture({r.width, 1, r.format});
     if (!tex) return fail(tex.error());
     res.texture = *tex;
     inst->resources.push_back(std::move(res));

@@ -219,7 +219,7 @@ class Parser {
       for (const auto& [key, value] : res.items()) {
         const std::string rp = "/resources/" + key;
         if (!value.is_object()) return error(rp, "a resource must be an object");
-        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width"}));
+        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width", "format"}));
         ResourceDesc r;
         r.name = key;
         auto g = string(value, rp, "generator", true);
@@ -230,6 +230,14 @@ class Parser {
           if (!w.is_number_integer() || w.get<int64_t>() < 2 || w.get<int64_t>() > 4096)
             return error(rp + "/width", "width must be an integer in [2, 4096]");
           r.width = uint32_t(w.get<int64_t>());
+        }
+        if (value.contains("format")) {
+          auto f = string(value, rp, "format", true);
+          if (!f) return f.error();
+          const auto format = parseFormat(*f);
+          if (format != Format::RGBA16F && format != Format::RGBA32F)
+            return error(rp + "/format", "a resource's format must be 'rgba16f' or 'rgba32f', not '" + *f + "'");
+          r.format = *format;
         }
         e.resources.push_back(std::move(r));
       }

@@ -1,7 +1,9 @@
 #include "postfx/generators.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 namespace postfx {
 namespace {
@@ -28,8 +30,54 @@ void sepiaLut(const EffectDescription& e, std::span<const ParamComponents> value
   }
 }
 
+constexpr const char* kGaussianParams[] = {"sigma", "quality", "sampling"};
+
+// Gaussian tap table (layout in generators.hpp). All arithmetic in double;
+// the table is stored as fp32 (the effect declares its resource rgba32f).
+void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
+  const double sigma = values[size_t(paramIndex(e, "sigma"))][0];
+  const double k = values[size_t(paramIndex(e, "quality"))][0] == 0 ? 3.0 : 4.0;
+  const bool linear = values[size_t(paramIndex(e, "sampling"))][0] != 0;
+  const size_t width = rgba.size() / 4;
+  std::fill(rgba.begin(), rgba.end(), 0.0f);
+  // Radius ceil(k·σ); σ below 1e-3 is the identity. A table too narrow for
+  // the radius truncates it (the built-in's width fits σ = 64 at 4σ).
+  const size_t maxRadius = linear ? 2 * (width - 1) : width - 1;
+  const size_t radius = sigma < 1e-3 ? 0 : std::min(size_t(std::ceil(k * sigma)), maxRadius);
+  // exp(-i²/2σ²) relative to the centre (g[0] = 1, so the sum never
+  // underflows), normalised by the truncated sum.
+  std::vector<double> w(radius + 2, 0.0);  // w[radius + 1] = 0 pads the last pair
+  double sum = 0.0;
+  for (size_t i = 0; i <= radius; ++i) {
+    w[i] = std::exp(-double(i * i) / (2.0 * sigma * sigma));
+    sum += i == 0 ? w[i] : 2.0 * w[i];
+  }
+  for (double& v : w) v /= sum;
+  // Entries: (weight, offset) per side; entry 0 is the centre.
+  std::vector<double> weight{w[0]}, offset{0.0};
+  for (size_t i = 1; i <= radius; i += linear ? 2 : 1) {
+    if (!linear) {
+      weight.push_back(w[i]), offset.push_back(double(i));
+    } else {
+      // Rákos 2010: taps i and i+1 as one bilinear fetch at their weighted mean.
+      const double pair = w[i] + w[i + 1];
+      weight.push_back(pair), offset.push_back((double(i) * w[i] + double(i + 1) * w[i + 1]) / pair);
+    }
+  }
+  // Store fp32; the centre absorbs the fp32 rounding of the others, so the
+  // stored weights still sum to 1 to within one fp32 rounding of the centre.
+  double others = 0.0;
+  for (size_t j = 1; j < weight.size(); ++j) others += 2.0 * double(float(weight[j]));
+  for (size_t j = 0; j < weight.size(); ++j) {
+    rgba[j * 4 + 0] = float(j == 0 ? 1.0 - others : weight[j]);
+    rgba[j * 4 + 1] = float(offset[j]);
+  }
+  rgba[2] = float(weight.size());
+}
+
 const Generator kGenerators[] = {
     {"sepia_tone", kSepiaParams, sepiaLut},
+    {"gaussian_taps", kGaussianParams, gaussianTaps},
 };
 
 }  // namespace

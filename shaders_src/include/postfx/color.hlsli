@@ -18,6 +18,15 @@ float3 pfx_linear_to_srgb(float3 l) {
                 l.z <= 0.0031308 ? lo.z : hi.z);
 }
 
+// a.x*b.x + a.y*b.y + a.z*b.z in that order. Use this, not dot(): Mesa lowers
+// dot() differently for GL and for Vulkan (1-ulp differences on ~20% of
+// pixels, enough to flip 8-bit codes), while a written-out sum of products
+// compiles to the same arithmetic on both.
+float pfx_dot3(float3 a, float3 b) {
+  precise float s = a.x * b.x + a.y * b.y + a.z * b.z;
+  return s;
+}
+
 // Relative luminance (Rec. 709 / sRGB primaries), for linear-light RGB.
 static const float3 PFX_REC709 = float3(0.2126, 0.7152, 0.0722);
 // Luma (Rec. 601), for display-encoded R'G'B'.

@@ -1,0 +1,190 @@
+// gaussian_blur on every backend against the double-precision reference
+// (reference_blur.cpp), the hard cases of EFFECTS.md §3.1, and GL vs Vulkan.
+// Prints the error measured for every case.
+//
+// Tolerances:
+// - discrete, RGBA8: 1 LSB. The reference is rounded to nearest; the GPU sums
+//   the same (fp32-stored) weights in fp32 through an fp32 intermediate, so
+//   only values within fp32 noise of a rounding boundary change code.
+// - discrete, RGBA16F: 2 fp16 ulps at the reference's magnitude (llvmpipe
+//   rounds fp16 writes toward zero: 1 ulp, plus fp32 accumulation).
+// - linear (tap pairs): the sampler quantises each fetch's sub-texel fraction
+//   (8 bits on llvmpipe), so a pair of weight W between texels a, b is off by
+//   up to W·q·|c_a - c_b|, q = 1/512 (round to nearest) ... 1/256 (truncate).
+//   Summed over both sides and both passes (the pair weights sum to 1 - w0 per
+//   pass): |err| <= 2·(1 - w0)·q·(max - min of the input). We allow
+//   kLinearSubtexel = 2/256 of the input's range on top of the discrete bound
+//   (RGBA8: 2 LSB more, 3 in all; RGBA16F: in absolute value).
+//   Measured maxima are printed (see the report in the change description).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+#include "postfx/support/test_images.hpp"
+#include "reference/reference_effects.hpp"
+#include "support/compare.hpp"
+#include "support/gpu_fixture.hpp"
+
+namespace postfx::testing {
+namespace {
+
+constexpr double kLinearSubtexel = 2.0 / 256.0;
+
+struct BlurCase {
+  double sigma;
+  std::string quality;
+  std::string sampling;
+  std::string id() const { return "sigma" + std::to_string(sigma).substr(0, 3) + "_" + quality + "_" + sampling; }
+  EffectStep step() const {
+    return {"gaussian_blur", {{"sigma", sigma}, {"quality", quality}, {"sampling", sampling}}};
+  }
+  reference::GaussianBlurParams ref() const { return {sigma, quality}; }
+};
+
+std::vector<BlurCase> casesFor(const std::string& sampling) {
+  std::vector<BlurCase> c;
+  for (double s : {0.5, 2.0, 5.0})
+    for (const char* q : {"3sigma", "4sigma"}) c.push_back({s, q, sampling});
+  return c;
+}
+
+struct Input {
+  std::string id;
+  PixelsD pixels;
+};
+std::vector<Input> inputsFor(Format f) {
+  return {{"gradient", support::gradient(256, 64)},
+          {"noise", support::noise(97, 61, 7)},
+          {"photo", support::photoLike(128, 96, isFloat(f) ? 6.0 : 1.0)}};
+}
+
+double range(const PixelsD& p) {
+  auto [lo, hi] = std::minmax_element(p.rgba.begin(), p.rgba.end());
+  return *hi - *lo;
+}
+
+// Checks gpu against the reference of `c` on `in`; returns the difference.
+Difference check(TestBackend& backend, const BlurCase& c, const PixelsD& pixels, Format f, const std::string& what) {
+  const Image in = encode(pixels, f);
+  const Image gpu = runChain(backend.device(), testRegistry(), in, {c.step()});
+  if (gpu.bytes.empty()) {
+    ADD_FAILURE() << what << ": no output";
+    return {};
+  }
+  const PixelsD view = decode(in);
+  const PixelsD refPixels = reference::gaussianBlur(view, c.ref());
+  const Difference d = compare(gpu, encode(refPixels, f));
+  std::cout << "  " << c.id() << " " << toString(f) << " " << what << ": " << describe(d) << "\n";
+  EXPECT_EQ(d.nonFinite, 0u) << what;
+  const bool linear = c.sampling == "linear";
+  if (f == Format::RGBA8_UNORM) {
+    EXPECT_LE(d.maxLsb, 1.0 + (linear ? kLinearSubtexel * range(view) * 255.0 : 0.0)) << c.id() << " " << what;
+  } else if (!linear) {
+    EXPECT_LE(d.maxUlpHalf, 2.0) << c.id() << " " << what;
+  } else {
+    double mag = 0;
+    for (double v : refPixels.rgba) mag = std::max(mag, std::fabs(v));
+    EXPECT_LE(d.maxAbs, kLinearSubtexel * range(view) + 2.0 * halfUlp(mag)) << c.id() << " " << what;
+  }
+  return d;
+}
+
+using Param = std::tuple<std::string, std::string>;  // backend, sampling
+class GaussianBlur : public ::testing::TestWithParam<Param> {
+ protected:
+  TestBackend& backend() { return sharedBackend(std::get<0>(GetParam())); }
+  const std::string& sampling() { return std::get<1>(GetParam()); }
+};
+
+TEST_P(GaussianBlur, MatchesReference) {
+  DebugMessageGuard guard(backend());
+  for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
+    double worst = 0;
+    for (const BlurCase& c : casesFor(sampling()))
+      for (const Input& in : inputsFor(f)) {
+        const Difference d = check(backend(), c, in.pixels, f, in.id);
+        worst = std::max(worst, f == Format::RGBA8_UNORM ? d.maxLsb : d.maxAbs);
+      }
+    std::cout << "  worst " << sampling() << " " << toString(f) << ": " << worst
+              << (f == Format::RGBA8_UNORM ? " LSB\n" : " abs\n");
+  }
+}
+
+TEST_P(GaussianBlur, ZeroSigmaIsBitExactIdentity) {
+  DebugMessageGuard guard(backend());
+  for (double sigma : {0.0, 5e-4})
+    for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
+      const Image in = encode(support::hdrRamp(67, 13, isFloat(f) ? 8.0 : 1.0), f);
+      const Image out = runChain(backend().device(), testRegistry(), in,
+                                 {{"gaussian_blur", {{"sigma", sigma}, {"sampling", sampling()}}}});
+      EXPECT_EQ(out.bytes, in.bytes) << "sigma " << sigma << " " << toString(f);
+    }
+}
+
+TEST_P(GaussianBlur, WideSigmaKeepsAConstant) {
+  DebugMessageGuard guard(backend());
+  PixelsD flat{40, 24, {}};
+  for (size_t i = 0; i < size_t(flat.width) * flat.height; ++i)
+    flat.rgba.insert(flat.rgba.end(), {77 / 255.0, 200 / 255.0, 3 / 255.0, 1.0});
+  for (const char* q : {"3sigma", "4sigma"})
+    for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
+      const Image in = encode(flat, f);
+      const Image out = runChain(backend().device(), testRegistry(), in,
+                                 {{"gaussian_blur", {{"sigma", 64.0}, {"quality", std::string(q)}, {"sampling", sampling()}}}});
+      const Difference d = compare(out, in);
+      std::cout << "  sigma 64 " << q << " " << toString(f) << " constant: " << describe(d) << "\n";
+      EXPECT_EQ(d.nonFinite, 0u);
+      if (f == Format::RGBA8_UNORM) EXPECT_EQ(out.bytes, in.bytes) << q;
+      else EXPECT_LE(d.maxUlpHalf, 1.0) << q;  // fp32 sum of 513 taps, fp16 write rounds toward zero
+    }
+}
+
+TEST_P(GaussianBlur, TinyAndOddImages) {
+  DebugMessageGuard guard(backend());
+  for (auto [w, h] : {std::pair{1u, 1u}, {2u, 1u}, {3u, 517u}})
+    for (double sigma : {2.0, 5.0})
+      for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F})
+        check(backend(), {sigma, "4sigma", sampling()}, support::noise(w, h, 5), f,
+              std::to_string(w) + "x" + std::to_string(h));
+}
+
+std::string name(const ::testing::TestParamInfo<Param>& info) {
+  return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, GaussianBlur,
+                         ::testing::Combine(::testing::ValuesIn(backendNames()),
+                                            ::testing::Values(std::string("discrete"), std::string("linear"))),
+                         name);
+
+// GL (both shader paths) against Vulkan, same SPIR-V: RGBA8 bit-identical.
+// (Named without a backend so ctest lists it under "cross." only.)
+class CrossBackendBlur : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CrossBackendBlur, GlMatchesVulkanRgba8) {
+  TestBackend& vk = sharedBackend("vulkan");
+  DebugMessageGuard vkGuard(vk);
+  for (const std::string gl : {"glspirv", "glglsl"}) {
+    TestBackend& other = sharedBackend(gl);
+    DebugMessageGuard glGuard(other);
+    for (const BlurCase& c : casesFor(GetParam()))
+      for (const Input& input : inputsFor(Format::RGBA8_UNORM)) {
+        const Image in = encode(input.pixels, Format::RGBA8_UNORM);
+        const Image a = runChain(vk.device(), testRegistry(), in, {c.step()});
+        const Image b = runChain(other.device(), testRegistry(), in, {c.step()});
+        const Difference d = compare(b, a);
+        if (d.differingPixels)
+          std::cout << "  " << gl << " vs vulkan " << c.id() << " " << input.id << ": " << describe(d) << "\n";
+        EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id() << " " << input.id;
+      }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, CrossBackendBlur,
+                         ::testing::Values(std::string("discrete"), std::string("linear")),
+                         [](const ::testing::TestParamInfo<std::string>& i) { return i.param; });
+
+}  // namespace
+}  // namespace postfx::testing
