@@ -6,6 +6,7 @@ add_executable(postfx_unit_tests
   unit/effect_file_test.cpp
   unit/params_test.cpp
   unit/color_test.cpp
+  unit/generators_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
 target_compile_definitions(postfx_unit_tests PRIVATE

@@ -9,13 +9,17 @@
 // - discrete, RGBA16F: 2 fp16 ulps at the reference's magnitude (llvmpipe
 //   rounds fp16 writes toward zero: 1 ulp, plus fp32 accumulation).
 // - linear (tap pairs): the sampler quantises each fetch's sub-texel fraction
-//   (8 bits on llvmpipe), so a pair of weight W between texels a, b is off by
-//   up to W·q·|c_a - c_b|, q = 1/512 (round to nearest) ... 1/256 (truncate).
-//   Summed over both sides and both passes (the pair weights sum to 1 - w0 per
-//   pass): |err| <= 2·(1 - w0)·q·(max - min of the input). We allow
-//   kLinearSubtexel = 2/256 of the input's range on top of the discrete bound
-//   (RGBA8: 2 LSB more, 3 in all; RGBA16F: in absolute value).
-//   Measured maxima are printed (see the report in the change description).
+//   to 8 bits (Mesa; round to nearest: |Δ| <= q = 1/512), so a pair of weight
+//   W between texels a, b is off by up to W·q·|c_a - c_b|. The pair weights
+//   sum to 1 - w0 per pass (both sides together), so one pass is
+//   off by <= q·(max - min), two passes by <= 2q·range = kLinearSubtexel·range
+//   (RGBA8: 1 LSB on top of the rounding, 2 in all; float targets: absolute).
+//   Hardware that truncates the fraction would need twice that.
+// Measured on llvmpipe (printed, "worst ..."): discrete RGBA8 0 LSB, linear
+// RGBA8 1 LSB; RGBA16F 1 fp16 ulp (the toward-zero write) for both; the raw
+// sub-texel error, RGBA8 input to an RGBA32F target, is 1.07e-3 (0.27 LSB,
+// within q = 1.95e-3: only the first pass sees it, llvmpipe filters the fp32
+// intermediate at full precision: 6.6e-7 on fp32 inputs).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,7 +34,7 @@
 namespace postfx::testing {
 namespace {
 
-constexpr double kLinearSubtexel = 2.0 / 256.0;
+constexpr double kLinearSubtexel = 2.0 / 512.0;
 
 struct BlurCase {
   double sigma;
@@ -81,12 +85,13 @@ Difference check(TestBackend& backend, const BlurCase& c, const PixelsD& pixels,
   const bool linear = c.sampling == "linear";
   if (f == Format::RGBA8_UNORM) {
     EXPECT_LE(d.maxLsb, 1.0 + (linear ? kLinearSubtexel * range(view) * 255.0 : 0.0)) << c.id() << " " << what;
-  } else if (!linear) {
-    EXPECT_LE(d.maxUlpHalf, 2.0) << c.id() << " " << what;
   } else {
     double mag = 0;
     for (double v : refPixels.rgba) mag = std::max(mag, std::fabs(v));
-    EXPECT_LE(d.maxAbs, kLinearSubtexel * range(view) + 2.0 * halfUlp(mag)) << c.id() << " " << what;
+    const double sub = linear ? kLinearSubtexel * range(view) : 0.0;
+    if (f == Format::RGBA16F && !linear) EXPECT_LE(d.maxUlpHalf, 2.0) << c.id() << " " << what;
+    else if (f == Format::RGBA16F) EXPECT_LE(d.maxAbs, sub + 2.0 * halfUlp(mag)) << c.id() << " " << what;
+    else EXPECT_LE(d.maxAbs, sub + 1e-5 * std::max(1.0, mag)) << c.id() << " " << what;  // fp32 sums
   }
   return d;
 }
@@ -100,7 +105,7 @@ class GaussianBlur : public ::testing::TestWithParam<Param> {
 
 TEST_P(GaussianBlur, MatchesReference) {
   DebugMessageGuard guard(backend());
-  for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
+  for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
     double worst = 0;
     for (const BlurCase& c : casesFor(sampling()))
       for (const Input& in : inputsFor(f)) {
@@ -110,6 +115,23 @@ TEST_P(GaussianBlur, MatchesReference) {
     std::cout << "  worst " << sampling() << " " << toString(f) << ": " << worst
               << (f == Format::RGBA8_UNORM ? " LSB\n" : " abs\n");
   }
+}
+
+// The sampler's sub-texel error itself, unrounded: RGBA8 input (where
+// llvmpipe's bilinear lerp uses 8-bit weights), RGBA32F output.
+TEST_P(GaussianBlur, SubtexelErrorOnRgba8Input) {
+  DebugMessageGuard guard(backend());
+  double worst = 0;
+  for (const BlurCase& c : casesFor(sampling()))
+    for (const Input& in : inputsFor(Format::RGBA8_UNORM)) {
+      const Image img = encode(in.pixels, Format::RGBA8_UNORM);
+      const Image gpu = runChain(backend().device(), testRegistry(), img, {c.step()}, Format::RGBA32F);
+      ASSERT_FALSE(gpu.bytes.empty());
+      const Difference d = compare(gpu, encode(reference::gaussianBlur(decode(img), c.ref()), Format::RGBA32F));
+      worst = std::max(worst, d.maxAbs);
+      EXPECT_LE(d.maxAbs, (sampling() == "linear" ? kLinearSubtexel : 0.0) + 1e-5) << c.id() << " " << in.id;
+    }
+  std::cout << "  worst " << sampling() << " rgba8 -> rgba32f: " << worst << " abs (" << worst * 255 << " LSB)\n";
 }
 
 TEST_P(GaussianBlur, ZeroSigmaIsBitExactIdentity) {

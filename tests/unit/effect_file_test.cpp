@@ -97,6 +97,14 @@ TEST(Registry, FindsEffectFilesOnTheSearchPath) {
   EXPECT_EQ(def->get(), again->get()) << "loaded definitions are cached";
 }
 
+TEST(Registry, TheDocumentedExampleLoads) {
+  Registry registry = Registry::withBuiltins();
+  registry.addSearchPath(kEffectsDir);
+  auto def = registry.load("vignette");
+  ASSERT_TRUE(def.ok()) << def.error().describe();
+  EXPECT_EQ((*def)->desc.params.size(), 2u);
+}
+
 TEST(Registry, UnknownNameListsWhatExists) {
   Registry registry = Registry::withBuiltins();
   auto r = registry.load("sepiaa");

@@ -60,8 +60,10 @@ void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> v
       weight.push_back(w[i]), offset.push_back(double(i));
     } else {
       // Rákos 2010: taps i and i+1 as one bilinear fetch at their weighted mean.
+      // (Tiny σ: both weights underflow to 0; keep the offset finite.)
       const double pair = w[i] + w[i + 1];
-      weight.push_back(pair), offset.push_back((double(i) * w[i] + double(i + 1) * w[i + 1]) / pair);
+      weight.push_back(pair);
+      offset.push_back(pair > 0 ? (double(i) * w[i] + double(i + 1) * w[i + 1]) / pair : double(i));
     }
   }
   // Store fp32; the centre absorbs the fp32 rounding of the others, so the
