@@ -21,7 +21,12 @@ add_library(postfx_core_base STATIC
   src/effects/effect_link.cpp
   src/effects/generators.cpp
   src/effects/registry.cpp
+  src/effects/shader_cache.cpp
+  src/effects/shader_cache_file.cpp
   src/chain/chain.cpp
+  src/chain/chain_program.cpp
+  src/chain/fusion.cpp
+  src/chain/target_pool.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
 )
 target_include_directories(postfx_core_base

@@ -7,6 +7,7 @@ add_executable(postfx_unit_tests
   unit/params_test.cpp
   unit/color_test.cpp
   unit/generators_test.cpp
+  unit/registry_cache_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
 target_compile_definitions(postfx_unit_tests PRIVATE
@@ -54,11 +55,13 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   postfx_warnings(postfx_gpu_tests)
   # One ctest entry per test case, grouped and labelled by backend.
   foreach(backend vulkan glspirv glglsl)
+    # Mesa's on-disk shader cache would hide compile warnings on warm runs;
+    # the debug-message guards must see every compile.
     gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "${backend}." TEST_FILTER "*${backend}*"
-      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;${backend}")
+      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;${backend}" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   endforeach()
   gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "*CrossBackend*"
-    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross")
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
 # --- The command-line tool, run as a process --------------------------------

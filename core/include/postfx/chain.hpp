@@ -5,8 +5,15 @@
 // Guarantees:
 // - insert/remove/setParam either succeed or return an Error and leave the
 //   chain exactly as it was (same effects, order, parameters, device objects).
-// - apply() after the first frame at a given input size and format allocates
-//   no host memory and compiles nothing.
+// - Before running, the chain compiles itself into a plan (plan.hpp): the
+//   scene buffers it needs, the passes that survive culling (disabled
+//   effects, effects whose parameters make them the identity, passes nothing
+//   reads), consecutive per-pixel effects fused into one pass, transient
+//   targets from a pool with memory shared between non-overlapping lifetimes.
+//   The plan is rebuilt only when the chain, an identity-relevant parameter,
+//   or the input's size/format changes.
+// - apply() after the first frame with an unchanged plan allocates no host
+//   memory and compiles nothing.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +25,7 @@
 
 #include "postfx/device.hpp"
 #include "postfx/params.hpp"
+#include "postfx/plan.hpp"
 #include "postfx/registry.hpp"
 
 namespace postfx {
@@ -43,6 +51,10 @@ struct FrameInputs {
   TextureHandle color;  // the image to process; any supported format
   double time = 0.0;    // seconds, for animated effects
   double dt = 0.0;      // seconds since the previous frame; 0 (paused) is valid
+  // Scene buffers, needed only when plan().inputs says so (else may be empty).
+  TextureHandle depth;
+  TextureHandle normals;
+  TextureHandle velocity;
 };
 
 struct ChainOptions {
@@ -51,6 +63,9 @@ struct ChainOptions {
   Format intermediateFormat = Format::RGBA16F;
   // Format of the chain's output; default: the input's format.
   std::optional<Format> outputFormat;
+  // Fuse consecutive per-pixel effects into one generated pass (their
+  // results then skip the fp16 intermediate between them).
+  bool fuse = true;
 };
 
 struct ChainEntry {
@@ -79,27 +94,48 @@ class Chain {
   // The parameter declarations of an effect in the chain.
   Result<std::vector<ParamDesc>> params(EffectHandle effect) const;
 
+  // A disabled effect stays in the chain (and keeps its parameters) but the
+  // plan culls it.
+  Status setEnabled(EffectHandle effect, bool enabled);
+  Result<bool> enabled(EffectHandle effect) const;
+
   std::vector<ChainEntry> effects() const;  // in application order
   size_t size() const;
 
+  // The plan for an input of `input`'s size and format (what apply() will
+  // run for it). Builds it if needed, compiling fused passes; creates no
+  // device objects.
+  Result<Plan> plan(const TextureDesc& input);
+
   // Runs the chain on inputs.color and returns the output texture, owned by
-  // the chain and valid until the next apply/insert/remove. An empty chain
-  // returns inputs.color itself. Submits the recorded work.
+  // the chain and valid until the next apply/insert/remove. An empty (or
+  // fully culled) chain returns inputs.color itself. Submits the work.
   Result<TextureHandle> apply(const FrameInputs& inputs);
 
  private:
   struct Instance;
-  struct Pass;
+  struct Program;
+  struct FusedProgram;
   Result<size_t> resolvePosition(const Position& where) const;
   Instance* find(EffectHandle effect) const;
   void release(Instance& instance);
   Status prepareResources(Instance& instance);
   Result<PipelineHandle> pipelineFor(Instance& instance, size_t pass, Format format);
+  Result<std::unique_ptr<Program>> buildProgram(const TextureDesc& input);
+  Result<int32_t> fusedProgramFor(const std::vector<uint32_t>& instances);
+  Status realise(Program& program);
+  void invalidate();
 
   Device& device_;
   Registry& registry_;
   ChainOptions options_;
   std::vector<std::unique_ptr<Instance>> effects_;
+  std::vector<std::unique_ptr<FusedProgram>> fused_;
+  std::unique_ptr<Program> program_;   // the current plan, realised or not
+  std::unique_ptr<class TargetPool> pool_;
+  TextureHandle output_;
+  TextureDesc outputDesc_{};
+  uint32_t compilations_ = 0;          // fused-pass compilations by this chain
   uint32_t nextHandle_ = 1;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,9 +35,19 @@ struct ResourceDesc {
 
 struct PassInputDesc {
   // "input" (the effect's input image), the name of an earlier pass of this
-  // effect, or the name of a resource.
+  // effect, the name of a resource, or a scene buffer the renderer supplies:
+  // "scene:depth", "scene:normals", "scene:velocity".
   std::string source = "input";
   Filter filter = Filter::Nearest;
+};
+
+// The size of a pass's target. Rounding is ceil, never below 1 pixel, so a
+// chain of halvings of a 3×517 image goes 2×259, 1×130, 1×65, ... 1×1.
+struct SizeRule {
+  enum class Kind : uint8_t { Input, Scale, SameAs, Fixed } kind = Kind::Input;
+  double scale = 1.0;   // Scale: relative to the pass's first input
+  std::string sameAs;   // SameAs: an earlier pass's name ("input": the effect's input)
+  uint32_t width = 1, height = 1;  // Fixed
 };
 
 struct PassDescription {
@@ -46,7 +57,15 @@ struct PassDescription {
   ShaderLanguage language = ShaderLanguage::Hlsl;  // from the shader's extension
   std::vector<PassInputDesc> inputs;               // inputs[i] binds at register(t i)
   std::optional<Format> format;  // intermediate passes only; default: the chain's intermediate format
+  SizeRule size;                 // default: the effect's input size
   SourceLocation where;          // of the pass in the effect file
+};
+
+// The effect is the identity when every listed parameter has the listed
+// value (e.g. blur with sigma 0): the chain's plan culls it.
+struct IdentityCondition {
+  std::string param;
+  ParamComponents value{};
 };
 
 struct EffectDescription {
@@ -55,6 +74,12 @@ struct EffectDescription {
   std::vector<ParamDesc> params;
   std::vector<ResourceDesc> resources;
   std::vector<PassDescription> passes;  // the last pass writes the effect's output
+  std::vector<IdentityCondition> identityWhen;  // all must hold; empty: never the identity
+  // Per-pixel effects (one pass reading only "input" at its own pixel, plus
+  // resources) name the HLSL function `float4 f(float4 colour)` their shader
+  // defines, guarded by `#ifndef PFX_FUSED` around everything else, so the
+  // chain can fuse consecutive ones into one pass. Empty: not per-pixel.
+  std::string perPixelFunction;
   std::string path;                     // the effect file ("<built-in>/name.pfx" for built-ins)
 };
 
@@ -83,14 +108,30 @@ struct UniformSlot {
   UniformType type = UniformType::Other;
 };
 
+// Where a pass input comes from, resolved at link time.
+struct InputSource {
+  enum class Kind : uint8_t { EffectInput, Pass, Resource, Scene } kind = Kind::EffectInput;
+  uint32_t index = 0;  // Pass: pass index; Resource: resource index; Scene: SceneBuffer
+};
+enum class SceneBuffer : uint8_t { Depth = 0, Normals = 1, Velocity = 2 };
+inline constexpr const char* kSceneSources[] = {"scene:depth", "scene:normals", "scene:velocity"};
+
 struct CompiledPass {
   PassDescription desc;
   std::vector<uint32_t> spirv;
   ShaderReflection reflection;
   std::vector<UniformSlot> paramSlots;     // indexed like EffectDescription::params
   std::vector<UniformSlot> reservedSlots;  // indexed like kReservedUniforms
-  std::vector<int32_t> inputSources;       // per input: -1 effect input, >= 0 pass index,
-                                           // <= -2 resource (-2 - index)
+  std::vector<InputSource> inputSources;   // per input, resolved from the description
+};
+
+// A file as it was when an effect was loaded from it (Registry::reloadIfChanged):
+// mtime and size for a cheap first check, the FNV-1a-64 of the content to decide.
+struct FileStamp {
+  std::string path;
+  std::filesystem::file_time_type mtime{};
+  std::uintmax_t size = 0;
+  uint64_t contentHash = 0;
 };
 
 // An effect ready to instantiate: its description, its passes compiled and
@@ -99,6 +140,7 @@ struct EffectDefinition {
   EffectDescription desc;
   std::vector<CompiledPass> passes;
   std::vector<std::string> dependencies;  // files read (effect file, shaders, includes)
+  std::vector<FileStamp> stamps;  // those on disk, one per path, as loaded; empty for built-ins
 };
 
 // Binds compiled shaders to a description: checks every cbuffer member is a

@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "postfx/effect.hpp"
+#include "postfx/shader_cache.hpp"
 
 namespace postfx {
 
@@ -52,8 +54,27 @@ class Registry {
   //   nothing gives UnknownEffect (listing what exists);
   // - a path (contains '/' or an extension) must end in .pfx (WrongExtension)
   //   and exist (FileNotFound).
-  // Definitions are cached per resolved file; compiling happens on first load.
+  // Definitions are cached per resolved file and validated on every load: if
+  // the effect file and every shader and include it read are unchanged (see
+  // fileUnchanged: mtime+size, then content hash), the same shared_ptr comes
+  // back; otherwise the file is loaded again. Shaders go through the
+  // content-keyed ShaderCache, so identical shader texts compile once.
   Result<std::shared_ptr<const EffectDefinition>> load(std::string_view nameOrPath);
+
+  // Hot reload. nullopt when no file `current` was built from (its stamps:
+  // the .pfx, its shaders, their includes) has changed content since it was
+  // loaded — built-ins never change. Otherwise the effect file is loaded
+  // again and the new definition returned (load() returns it from then on),
+  // or the error (file:line:col) if the new version does not load; `current`
+  // stays valid either way. Costs one stat per file when nothing changed.
+  Result<std::optional<std::shared_ptr<const EffectDefinition>>> reloadIfChanged(const EffectDefinition& current);
+
+  // Also keep compiled shaders in `dir` (created when first written), one
+  // file per shader, so another Registry or process using the same folder
+  // compiles nothing it has seen. Without it the cache is in memory only.
+  void setDiskCache(std::filesystem::path dir) { shaders_.setDiskDirectory(std::move(dir)); }
+  // Memory hits, disk hits and compilations of this registry's shader cache.
+  const ShaderCache::Stats& compileStats() const { return shaders_.stats(); }
 
   // The full-screen vertex shader for a pass (see the constructor).
   std::span<const uint32_t> vertexShader(bool writesTexcoord) const {
@@ -63,12 +84,21 @@ class Registry {
  private:
   Result<std::shared_ptr<const EffectDefinition>> loadBuiltin(const BuiltinEffect& builtin);
   Result<std::shared_ptr<const EffectDefinition>> loadFile(const std::filesystem::path& path);
+  Result<std::shared_ptr<const EffectDefinition>> compileFile(const std::filesystem::path& path);
 
   std::span<const uint32_t> vertexSpirv_;
   std::span<const uint32_t> positionOnlySpirv_;
   std::vector<BuiltinEffect> builtins_;
   std::vector<std::filesystem::path> searchPath_;
-  std::map<std::string, std::shared_ptr<const EffectDefinition>> cache_;
+  // Per resolved effect file (or "<built-in>/name.pfx"): the definition and
+  // the stamps it is validated against (refreshed after a touch, unlike the
+  // definition's own copy).
+  struct CachedDefinition {
+    std::shared_ptr<const EffectDefinition> definition;
+    std::vector<FileStamp> stamps;
+  };
+  std::map<std::string, CachedDefinition> cache_;
+  ShaderCache shaders_;
 };
 
 }  // namespace postfx

@@ -2,6 +2,7 @@
 // located at path:line:col. The format is documented in docs/effect-files.md.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -136,9 +137,39 @@ class Parser {
     return d;
   }
 
+  // "input" | {"scale": s} | {"same_as": "pass"} | {"fixed": [w, h]}
+  Result<SizeRule> sizeRule(const json& v, const std::string& pointer) const {
+    SizeRule r;
+    if (v.is_string() && v.get<std::string>() == "input") return r;
+    if (!v.is_object() || v.size() != 1)
+      return error(pointer, "size is \"input\", {\"scale\": s}, {\"same_as\": pass} or {\"fixed\": [w, h]}");
+    if (v.contains("scale")) {
+      const json& s = v["scale"];
+      if (!s.is_number() || !(s.get<double>() > 0.0) || s.get<double>() > 16.0)
+        return error(pointer + "/scale", "scale must be a number in (0, 16]");
+      r.kind = SizeRule::Kind::Scale;
+      r.scale = s.get<double>();
+    } else if (v.contains("same_as")) {
+      if (!v["same_as"].is_string()) return error(pointer + "/same_as", "same_as names a pass or \"input\"");
+      r.kind = SizeRule::Kind::SameAs;
+      r.sameAs = v["same_as"].get<std::string>();
+    } else if (v.contains("fixed")) {
+      const json& f = v["fixed"];
+      if (!f.is_array() || f.size() != 2 || !f[0].is_number_integer() || !f[1].is_number_integer() ||
+          f[0].get<int64_t>() < 1 || f[1].get<int64_t>() < 1 || f[0].get<int64_t>() > 16384 || f[1].get<int64_t>() > 16384)
+        return error(pointer + "/fixed", "fixed is [width, height], integers in [1, 16384]");
+      r.kind = SizeRule::Kind::Fixed;
+      r.width = uint32_t(f[0].get<int64_t>());
+      r.height = uint32_t(f[1].get<int64_t>());
+    } else {
+      return error(pointer, "unknown size rule (scale, same_as, fixed)");
+    }
+    return r;
+  }
+
   Result<PassDescription> pass(const json& v, const std::string& pointer) const {
     if (!v.is_object()) return error(pointer, "a pass must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format"}));
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size"}));
     PassDescription p;
     p.where = locations_.at(path_, pointer);
     auto name = string(v, pointer, "name", true);
@@ -163,6 +194,11 @@ class Parser {
       if (!f) return f.error();
       p.format = parseFormat(*f);
       if (!p.format) return error(pointer + "/format", "unknown format '" + *f + "' (rgba8, rgba8_srgb, rgba16f, rgba32f)");
+    }
+    if (v.contains("size")) {
+      auto s = sizeRule(v["size"], pointer + "/size");
+      if (!s) return s.error();
+      p.size = *s;
     }
     if (v.contains("inputs")) {
       const json& inputs = v["inputs"];
@@ -192,7 +228,7 @@ class Parser {
 
   Result<EffectDescription> effect(const json& root) const {
     if (!root.is_object()) return error("", "an effect file is a JSON object");
-    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes"}));
+    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel"}));
     EffectDescription e;
     e.path = path_;
     auto name = string(root, "", "name", true);
@@ -244,7 +280,7 @@ class Parser {
     }
     if (!root.contains("passes") || !root["passes"].is_array() || root["passes"].empty())
       return error(root.contains("passes") ? "/passes" : "", "an effect needs a non-empty 'passes' array");
-    std::set<std::string> known = {"input"};
+    std::set<std::string> known = {"input", "scene:depth", "scene:normals", "scene:velocity"};
     for (const auto& r : e.resources) known.insert(r.name);
     for (size_t i = 0; i < root["passes"].size(); ++i) {
       const std::string pp = "/passes/" + std::to_string(i);
@@ -255,8 +291,51 @@ class Parser {
           return error(pp + "/inputs/" + std::to_string(k),
                        "input '" + p->inputs[k].source + "' is not 'input', a resource, or an earlier pass");
       if (known.count(p->name)) return error(pp + "/name", "pass name '" + p->name + "' is already used");
+      if (p->size.kind == SizeRule::Kind::SameAs && !known.count(p->size.sameAs))
+        return error(pp + "/size/same_as", "size same_as '" + p->size.sameAs + "' is not 'input' or an earlier pass");
+      if (p->size.kind == SizeRule::Kind::Scale && p->inputs.empty())
+        return error(pp + "/size", "a scaled size is relative to the pass's first input, and it has none");
       known.insert(p->name);
       e.passes.push_back(std::move(*p));
+    }
+    if (root.contains("identity_when")) {
+      const json& iw = root["identity_when"];
+      if (!iw.is_object()) return error("/identity_when", "identity_when maps parameter names to values");
+      for (const auto& [key, value] : iw.items()) {
+        const std::string ip = "/identity_when/" + key;
+        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == key; });
+        if (it == e.params.end()) return error(ip, "identity_when names '" + key + "', which is not a parameter");
+        IdentityCondition c;
+        c.param = key;
+        if (it->type == ParamType::Enum) {
+          auto ch = std::find(it->choices.begin(), it->choices.end(), value.is_string() ? value.get<std::string>() : "");
+          if (ch == it->choices.end()) return error(ip, "identity_when value must be one of the choices");
+          c.value[0] = double(ch - it->choices.begin());
+        } else if (it->type == ParamType::Bool) {
+          if (!value.is_boolean()) return error(ip, "identity_when value must be true or false");
+          c.value[0] = value.get<bool>() ? 1 : 0;
+        } else {
+          auto comps = components(value, ip, componentCount(it->type), "identity_when value");
+          if (!comps) return comps.error();
+          c.value = *comps;
+        }
+        e.identityWhen.push_back(c);
+      }
+    }
+    if (root.contains("per_pixel")) {
+      auto f = string(root, "", "per_pixel", true);
+      if (!f) return f.error();
+      static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+      if (!std::regex_match(*f, identifier)) return error("/per_pixel", "per_pixel names an HLSL function");
+      if (e.passes.size() != 1) return error("/per_pixel", "a per-pixel effect has exactly one pass");
+      for (size_t k = 0; k < e.passes[0].inputs.size(); ++k) {
+        const std::string& s = e.passes[0].inputs[k].source;
+        const bool resource = std::any_of(e.resources.begin(), e.resources.end(), [&](const ResourceDesc& r) { return r.name == s; });
+        if ((k == 0) != (s == "input") || (k > 0 && !resource))
+          return error("/passes/0/inputs/" + std::to_string(k),
+                       "a per-pixel effect reads 'input' at t0 and only resources after it");
+      }
+      e.perPixelFunction = *f;
     }
     return e;
   }

@@ -81,15 +81,15 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
                                     std::to_string(cp.reflection.textureSlots - 1) + ") but the pass declares " +
                                     std::to_string(pass.inputs.size()) + " input(s)");
     for (const PassInputDesc& in : pass.inputs) {
-      int32_t source = -1;
-      if (in.source != "input") {
-        bool found = false;
-        for (size_t k = 0; k < p && !found; ++k)
-          if (desc.passes[k].name == in.source) { source = int32_t(k); found = true; }
-        for (size_t r = 0; r < desc.resources.size() && !found; ++r)
-          if (desc.resources[r].name == in.source) { source = -2 - int32_t(r); found = true; }
-        if (!found) return bindingError(pass, "input '" + in.source + "' names nothing before this pass");
-      }
+      InputSource source;
+      bool found = in.source == "input";
+      for (size_t k = 0; k < p && !found; ++k)
+        if (desc.passes[k].name == in.source) { source = {InputSource::Kind::Pass, uint32_t(k)}; found = true; }
+      for (size_t r = 0; r < desc.resources.size() && !found; ++r)
+        if (desc.resources[r].name == in.source) { source = {InputSource::Kind::Resource, uint32_t(r)}; found = true; }
+      for (size_t s = 0; s < std::size(kSceneSources) && !found; ++s)
+        if (in.source == kSceneSources[s]) { source = {InputSource::Kind::Scene, uint32_t(s)}; found = true; }
+      if (!found) return bindingError(pass, "input '" + in.source + "' names nothing before this pass");
       cp.inputSources.push_back(source);
     }
     def->passes.push_back(std::move(cp));

@@ -83,7 +83,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::load(std::string_view 
 
 Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const BuiltinEffect& b) {
   const std::string path = "<built-in>/" + std::string(b.name) + kEffectFileExtension;
-  if (auto it = cache_.find(path); it != cache_.end()) return it->second;
+  if (auto it = cache_.find(path); it != cache_.end()) return it->second.definition;
   auto desc = parseEffectDescription(path, std::string(b.descriptionJson));
   if (!desc) return desc.error();
   if (desc->passes.size() != b.passSpirv.size())
@@ -98,36 +98,77 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const Buil
     shaders.push_back(std::move(s));
   }
   auto def = linkEffect(std::move(*desc), std::move(shaders));
-  if (def) cache_[path] = *def;
+  if (def) cache_[path] = {*def, {}};
   return def;
 }
 
+// The cached definition if every file it was built from is unchanged, else a
+// fresh one (which replaces it in the cache when it loads).
 Result<std::shared_ptr<const EffectDefinition>> Registry::loadFile(const fs::path& path) {
   const std::string key = fs::weakly_canonical(path).string();
-  if (auto it = cache_.find(key); it != cache_.end()) return it->second;
-  auto text = readText(path);
-  if (!text) return text.error();
-  auto desc = parseEffectDescription(path.string(), *text);
+  if (auto it = cache_.find(key); it != cache_.end()) {
+    bool unchanged = true;
+    for (FileStamp& stamp : it->second.stamps) unchanged = unchanged && fileUnchanged(stamp);
+    if (unchanged) return it->second.definition;
+  }
+  auto def = compileFile(path);
+  if (def) cache_[key] = {*def, (*def)->stamps};
+  return def;
+}
+
+// Reads, parses, compiles (through the shader cache) and links one effect
+// file, stamping every file read before reading it.
+Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::path& path) {
+  auto file = readStamped(path);
+  if (!file) return makeError(ErrorCode::FileNotFound, "cannot read '" + path.string() + "'");
+  auto desc = parseEffectDescription(path.string(), file->text);
   if (!desc) return desc.error();
+  std::vector<FileStamp> stamps{std::move(file->stamp)};
+  auto addStamp = [&stamps](FileStamp s) {
+    for (const FileStamp& have : stamps)
+      if (have.path == s.path) return;
+    stamps.push_back(std::move(s));
+  };
   std::vector<CompiledShader> shaders;
   for (const PassDescription& pass : desc->passes) {
     const fs::path shaderPath = path.parent_path() / pass.shader;
-    SourceLocation at = pass.where;
-    auto source = readText(shaderPath, at);
+    auto source = readStamped(shaderPath);
     if (!source)
       return makeError(ErrorCode::FileNotFound,
-                       "pass '" + pass.name + "': shader '" + shaderPath.string() + "' does not exist", at);
-    ShaderSource src{shaderPath.string(), std::move(*source), pass.language, ShaderStage::Fragment, pass.entry};
-    auto compiled = compileShader(src);
+                       "pass '" + pass.name + "': shader '" + shaderPath.string() + "' does not exist", pass.where);
+    addStamp(std::move(source->stamp));
+    ShaderSource src{shaderPath.string(), std::move(source->text), pass.language, ShaderStage::Fragment, pass.entry};
+    auto compiled = shaders_.compile(src);
     if (!compiled) return compiled.error();
-    shaders.push_back(std::move(*compiled));
+    for (FileStamp& s : compiled->includeStamps) addStamp(std::move(s));
+    shaders.push_back(std::move(compiled->shader));
   }
   auto def = linkEffect(std::move(*desc), std::move(shaders));
   if (!def) return def.error();
   auto withFile = std::make_shared<EffectDefinition>(**def);
   withFile->dependencies.insert(withFile->dependencies.begin(), path.string());
-  cache_[key] = withFile;
-  return std::shared_ptr<const EffectDefinition>(withFile);
+  withFile->stamps = std::move(stamps);
+  return std::shared_ptr<const EffectDefinition>(std::move(withFile));
+}
+
+Result<std::optional<std::shared_ptr<const EffectDefinition>>> Registry::reloadIfChanged(
+    const EffectDefinition& current) {
+  using Reloaded = std::optional<std::shared_ptr<const EffectDefinition>>;
+  if (current.stamps.empty()) return Reloaded{};  // a built-in (or not from a file)
+  // Check against the registry's copy of the stamps when it still holds
+  // `current` (so touches are remembered), else against the definition's.
+  std::vector<FileStamp> local;
+  std::vector<FileStamp>* stamps = nullptr;
+  for (auto& [key, cached] : cache_)
+    if (cached.definition.get() == &current) stamps = &cached.stamps;
+  if (!stamps) stamps = &(local = current.stamps);
+  bool unchanged = true;
+  for (FileStamp& stamp : *stamps) unchanged = unchanged && fileUnchanged(stamp);
+  if (unchanged) return Reloaded{};
+  auto def = loadFile(current.desc.path);
+  if (!def) return def.error();
+  if (def->get() == &current) return Reloaded{};
+  return Reloaded{std::move(*def)};
 }
 
 }  // namespace postfx

@@ -1,0 +1,119 @@
+// A content-keyed cache of compiled shaders (compileShader's results), in
+// memory and optionally on disk, plus the file stamps used to notice edits.
+// Not thread-safe (like the Registry that owns one).
+//
+// Keying, in two steps because the included texts are known only after a
+// compile has resolved the #includes:
+//   key = FNV-1a-64(compiler tag, text, language, stage, entry, optimize) —
+//         independent of the shader's path;
+//   an entry stores, per #include the compile resolved, the name as written,
+//   which file included it and the FNV-1a-64 of the text it got.
+// A lookup re-resolves those includes (same resolver, relative to the current
+// shader's path) and is a hit only if every text hashes the same. So the
+// words returned equal what compileShader would produce now, and two effects
+// with the same shader text compile once. One entry per key: the same text
+// whose includes resolve differently in two folders recompiles alternately.
+//
+// Disk (optional): one file per key, "<16 hex digits>.pfxspv" — magic, format
+// version, key, include records, reflection, SPIR-V words, then an FNV-1a-64
+// of everything before. A file that is truncated, corrupt, from another
+// format/compiler or whose includes no longer match is a miss and is
+// rewritten; writes go to a temporary file renamed into place, so readers
+// never see half a file. Disk errors never fail a compile.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "postfx/compiler.hpp"
+#include "postfx/effect.hpp"
+
+namespace postfx {
+
+inline constexpr uint64_t kFnv1a64Offset = 0xcbf29ce484222325ull;
+// FNV-1a, 64 bits. Not cryptographic: detects edits and corruption, not attacks.
+uint64_t fnv1a64(std::string_view bytes, uint64_t seed = kFnv1a64Offset);
+
+// Stat, then read (in that order, so an edit racing the read leaves a stamp
+// older than the content and is noticed next time). nullopt: unreadable.
+struct StampedText {
+  FileStamp stamp;
+  std::string text;
+};
+std::optional<StampedText> readStamped(const std::filesystem::path& path);
+
+// True if the file still has the content `stamp` recorded. Cheap when its
+// mtime and size are unchanged (one stat); otherwise the content is hashed,
+// and if it is the same (a touch), `stamp` takes the new mtime/size.
+bool fileUnchanged(FileStamp& stamp);
+
+class ShaderCache {
+ public:
+  struct Stats {
+    uint64_t memoryHits = 0;
+    uint64_t diskHits = 0;
+    uint64_t compilations = 0;  // calls into compileShader (failed ones too)
+  };
+  // A compiled shader and the stamps of the include files it read from disk
+  // (built-in postfx/ headers have none: they change only with the library).
+  struct Compiled {
+    CompiledShader shader;
+    std::vector<FileStamp> includeStamps;
+  };
+
+  // Bump when anything on the compile path changes its output for the same
+  // input; it (with glslang's and SPIRV-Tools' versions) is part of every key.
+  static constexpr const char* kCompilerTag = "postfx-compile-1";
+  static const std::string& compilerVersion();
+
+  // Empty: memory only. The folder is created on first write.
+  void setDiskDirectory(std::filesystem::path dir) { diskDir_ = std::move(dir); }
+  const std::filesystem::path& diskDirectory() const { return diskDir_; }
+
+  // compileShader(source, options), served from memory or disk when the
+  // texts (main and included) are the ones compiled before. Includes resolve
+  // through options.resolveInclude, or by compileShader's default rule (the
+  // includer's folder, then the built-in postfx/ headers). Errors are not
+  // cached. `dependencies` of the result are the current paths.
+  Result<Compiled> compile(const ShaderSource& source, const CompileOptions& options = {});
+
+  const Stats& stats() const { return stats_; }
+
+  // The cache file for a key (exposed for tests and tools).
+  std::filesystem::path diskPath(uint64_t key) const;
+  static uint64_t keyOf(const ShaderSource& source, const CompileOptions& options);
+
+  // One #include a compile resolved: `includer` 0 is the main source, i > 0
+  // the (i-1)th include record.
+  struct IncludeRecord {
+    std::string name;
+    uint32_t includer = 0;
+    uint64_t textHash = 0;
+  };
+  struct Entry {
+    std::vector<uint32_t> spirv;
+    ShaderReflection reflection;
+    std::vector<IncludeRecord> includes;
+  };
+  // The disk format (shader_cache_file.cpp). decode: nullopt unless the bytes
+  // are a complete, intact entry of this format for `key`.
+  static std::string encodeEntry(uint64_t key, const Entry& entry);
+  static std::optional<Entry> decodeEntry(uint64_t key, std::string_view bytes);
+
+ private:
+  std::optional<Compiled> validate(const Entry& entry, const ShaderSource& source,
+                                   const IncludeResolver& resolve) const;
+  std::optional<Entry> readDisk(uint64_t key) const;
+  void writeDisk(uint64_t key, const Entry& entry) const;
+
+  std::filesystem::path diskDir_;
+  std::unordered_map<uint64_t, Entry> memory_;
+  Stats stats_;
+};
+
+}  // namespace postfx

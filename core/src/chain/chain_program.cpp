@@ -1,0 +1,396 @@
+// Planning and running: the chain → a Program (executable passes, values,
+// targets) whose public face is a Plan; realising it on the device; apply().
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "chain/chain_internal.hpp"
+
+namespace postfx {
+namespace {
+
+uint32_t scaled(uint32_t size, double scale) {
+  return std::max<uint32_t>(1, uint32_t(std::ceil(double(size) * scale - 1e-9)));
+}
+
+// The runnable units of a chain after culling: one effect, or a fused run.
+struct Unit {
+  std::vector<uint32_t> instances;  // indices into effects_
+};
+
+void writeUniform(std::vector<uint8_t>& block, const UniformSlot& slot, const double* c) {
+  if (slot.offset < 0) return;
+  uint8_t* dst = block.data() + slot.offset;
+  switch (slot.type) {
+    case UniformType::Float:
+    case UniformType::Float2:
+    case UniformType::Float3:
+    case UniformType::Float4: {
+      const int n = 1 + int(slot.type) - int(UniformType::Float);
+      for (int i = 0; i < n; ++i) {
+        const float f = float(c[i]);
+        std::memcpy(dst + 4 * i, &f, 4);
+      }
+      break;
+    }
+    case UniformType::Int:
+    case UniformType::Uint:
+    case UniformType::Bool: {
+      const int32_t v = int32_t(c[0]);
+      std::memcpy(dst, &v, 4);
+      break;
+    }
+    case UniformType::Other: break;
+  }
+}
+
+}  // namespace
+
+std::string Plan::describe() const {
+  std::ostringstream out;
+  out << passes.size() << " pass(es), " << targets.size() << " transient target(s) = " << targetBytes
+      << " B (unshared: " << unsharedBytes << " B), fused away: " << fusedPasses << ", compilations: " << compilations
+      << "\n  inputs: color" << (inputs.depth ? ", depth" : "") << (inputs.normals ? ", normals" : "")
+      << (inputs.velocity ? ", velocity" : "") << (inputs.time ? ", time" : "") << "\n";
+  for (size_t i = 0; i < passes.size(); ++i) {
+    const PlanPass& p = passes[i];
+    out << "  pass " << i << ": " << p.label << " → " << p.output.width << "x" << p.output.height << " "
+        << toString(p.output.format) << (p.target < 0 ? " (output)" : " (target " + std::to_string(p.target) + ")")
+        << "\n";
+  }
+  for (const auto& c : culled) out << "  culled: " << c.what << " (" << c.why << ")\n";
+  return out.str();
+}
+
+Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& input) {
+  auto program = std::make_unique<Program>();
+  program->input = input;
+  program->needsScene.assign(std::size(kSceneSources), 0);
+  Plan& plan = program->plan;
+  for (auto& f : fused_) f->usedByPlan = false;
+
+  // 1. Units: culling disabled and identity effects; runs of per-pixel effects.
+  std::vector<Unit> units;
+  for (uint32_t i = 0; i < effects_.size(); ++i) {
+    const Instance& inst = *effects_[i];
+    if (!inst.enabled) {
+      plan.culled.push_back({inst.def->desc.name, "disabled"});
+      continue;
+    }
+    if (inst.isIdentity()) {
+      std::string why = "identity:";
+      for (const auto& c : inst.def->desc.identityWhen) why += " " + c.param;
+      plan.culled.push_back({inst.def->desc.name, why + " at the identity value"});
+      continue;
+    }
+    const bool perPixel = !inst.def->desc.perPixelFunction.empty();
+    if (options_.fuse && perPixel && !units.empty()) {
+      const Instance& prev = *effects_[units.back().instances.back()];
+      if (!prev.def->desc.perPixelFunction.empty()) {
+        units.back().instances.push_back(i);
+        continue;
+      }
+    }
+    units.push_back({{i}});
+  }
+  if (units.empty()) {
+    program->passthrough = true;
+    plan.outputDesc = input;
+    plan.compilations = compilations_;
+    return program;
+  }
+
+  // 2. Passes. Values: 0..n-1, one per pass output, in execution order.
+  const Format outputFormat = options_.outputFormat.value_or(input.format);
+  ExecInput current{ExecInput::Kind::ChainInput, 0, 0, Filter::Nearest};
+  TextureDesc currentDesc = input;
+  std::vector<TextureDesc> valueDesc;
+  auto descOf = [&](const ExecInput& in, const Instance& inst) -> TextureDesc {
+    switch (in.kind) {
+      case ExecInput::Kind::ChainInput: return input;
+      case ExecInput::Kind::Value: return valueDesc[in.index];
+      case ExecInput::Kind::Resource: {
+        const auto& r = inst.def->desc.resources[in.index];
+        return {r.width, 1, r.format};
+      }
+      case ExecInput::Kind::Scene: return currentDesc;
+    }
+    return input;
+  };
+  for (size_t u = 0; u < units.size(); ++u) {
+    const bool lastUnit = u + 1 == units.size();
+    if (units[u].instances.size() > 1) {
+      auto fused = fusedProgramFor(units[u].instances);
+      if (!fused) return fused.error();
+      FusedProgram& fp = *fused_[size_t(*fused)];
+      fp.usedByPlan = true;
+      ExecPass ep;
+      ep.instance = units[u].instances.front();
+      ep.fused = *fused;
+      ep.output = {currentDesc.width, currentDesc.height, lastUnit ? outputFormat : options_.intermediateFormat};
+      ep.inputs.push_back(current);
+      for (const auto& r : fp.resources)
+        ep.inputs.push_back({ExecInput::Kind::Resource, r.resource, units[u].instances[r.groupIndex], r.filter});
+      for (const auto& m : fp.members) {
+        if (m.groupIndex < 0) ep.reserved.push_back({m.index, m.slot});
+        else ep.params.push_back({units[u].instances[size_t(m.groupIndex)], m.index, m.slot});
+      }
+      ep.uniforms.assign(fp.shader.reflection.uniformBytes, 0);
+      PlanPass pp;
+      pp.label = "fused(";
+      for (size_t k = 0; k < units[u].instances.size(); ++k) {
+        const Instance& inst = *effects_[units[u].instances[k]];
+        pp.label += (k ? "+" : "") + inst.def->desc.name;
+        pp.effects.push_back(inst.handle.id);
+      }
+      pp.label += ")";
+      plan.fusedPasses += uint32_t(units[u].instances.size() - 1);
+      ep.value = uint32_t(valueDesc.size());
+      valueDesc.push_back(ep.output);
+      pp.output = ep.output;
+      current = {ExecInput::Kind::Value, ep.value, 0, Filter::Nearest};
+      program->passes.push_back(std::move(ep));
+      plan.passes.push_back(std::move(pp));
+      continue;
+    }
+    const uint32_t ii = units[u].instances.front();
+    const Instance& inst = *effects_[ii];
+    const auto& passes = inst.def->passes;
+    // Passes nothing reads (backwards from the effect's last pass) are culled.
+    std::vector<bool> live(passes.size(), false);
+    live.back() = true;
+    for (size_t p = passes.size(); p-- > 0;) {
+      if (!live[p]) continue;
+      for (const InputSource& s : passes[p].inputSources)
+        if (s.kind == InputSource::Kind::Pass) live[s.index] = true;
+      if (passes[p].desc.size.kind == SizeRule::Kind::SameAs)
+        for (size_t k = 0; k < p; ++k)
+          if (passes[k].desc.name == passes[p].desc.size.sameAs) live[k] = true;
+    }
+    const TextureDesc effectInput = currentDesc;
+    const ExecInput effectInputRef = current;
+    std::vector<int64_t> passValue(passes.size(), -1);
+    for (size_t p = 0; p < passes.size(); ++p) {
+      const CompiledPass& cp = passes[p];
+      if (!live[p]) {
+        plan.culled.push_back({inst.def->desc.name + "." + cp.desc.name, "output unused"});
+        continue;
+      }
+      ExecPass ep;
+      ep.instance = ii;
+      ep.pass = uint32_t(p);
+      for (size_t k = 0; k < cp.inputSources.size(); ++k) {
+        const InputSource& s = cp.inputSources[k];
+        ExecInput in;
+        in.filter = cp.desc.inputs[k].filter;
+        switch (s.kind) {
+          case InputSource::Kind::EffectInput: in.kind = effectInputRef.kind, in.index = effectInputRef.index; break;
+          case InputSource::Kind::Pass: in.kind = ExecInput::Kind::Value, in.index = uint32_t(passValue[s.index]); break;
+          case InputSource::Kind::Resource: in.kind = ExecInput::Kind::Resource, in.index = s.index, in.instance = ii; break;
+          case InputSource::Kind::Scene:
+            in.kind = ExecInput::Kind::Scene, in.index = s.index;
+            program->needsScene[s.index] = 1;
+            break;
+        }
+        ep.inputs.push_back(in);
+      }
+      const bool last = p + 1 == passes.size();
+      TextureDesc out{effectInput.width, effectInput.height, Format::RGBA16F};
+      switch (cp.desc.size.kind) {
+        case SizeRule::Kind::Input: break;
+        case SizeRule::Kind::Scale: {
+          const TextureDesc first = descOf(ep.inputs.front(), inst);
+          out.width = scaled(first.width, cp.desc.size.scale);
+          out.height = scaled(first.height, cp.desc.size.scale);
+          break;
+        }
+        case SizeRule::Kind::SameAs:
+          if (cp.desc.size.sameAs != "input")
+            for (size_t k = 0; k < p; ++k)
+              if (passes[k].desc.name == cp.desc.size.sameAs && passValue[k] >= 0) {
+                out.width = valueDesc[size_t(passValue[k])].width;
+                out.height = valueDesc[size_t(passValue[k])].height;
+              }
+          break;
+        case SizeRule::Kind::Fixed: out.width = cp.desc.size.width, out.height = cp.desc.size.height; break;
+      }
+      out.format = (last && lastUnit) ? outputFormat : last ? options_.intermediateFormat
+                                                            : cp.desc.format.value_or(options_.intermediateFormat);
+      ep.output = out;
+      ep.inputSize = ep.inputs.empty() ? out : descOf(ep.inputs.front(), inst);
+      for (size_t i = 0; i < inst.def->desc.params.size(); ++i)
+        if (cp.paramSlots[i].offset >= 0) ep.params.push_back({ii, uint32_t(i), cp.paramSlots[i]});
+      for (size_t r = 0; r < cp.reservedSlots.size(); ++r)
+        if (cp.reservedSlots[r].offset >= 0) ep.reserved.push_back({uint32_t(r), cp.reservedSlots[r]});
+      ep.uniforms.assign(cp.reflection.uniformBytes, 0);
+      ep.value = uint32_t(valueDesc.size());
+      passValue[p] = ep.value;
+      valueDesc.push_back(out);
+      PlanPass pp;
+      pp.label = inst.def->desc.name + "." + cp.desc.name;
+      pp.effects.push_back(inst.handle.id);
+      pp.output = out;
+      program->passes.push_back(std::move(ep));
+      plan.passes.push_back(std::move(pp));
+    }
+    current = {ExecInput::Kind::Value, uint32_t(passValue.back()), 0, Filter::Nearest};
+    currentDesc = valueDesc[size_t(passValue.back())];
+  }
+
+  // 3. Inputs the renderer must supply.
+  for (const ExecPass& ep : program->passes) {
+    for (const ReservedWrite& r : ep.reserved)
+      if (std::string_view(kReservedUniforms[r.reserved].name) == "pfx_time" ||
+          std::string_view(kReservedUniforms[r.reserved].name) == "pfx_dt")
+        plan.inputs.time = true;
+  }
+  plan.inputs.depth = program->needsScene[size_t(SceneBuffer::Depth)];
+  plan.inputs.normals = program->needsScene[size_t(SceneBuffer::Normals)];
+  plan.inputs.velocity = program->needsScene[size_t(SceneBuffer::Velocity)];
+
+  // 4. Targets: each value lives from its pass to its last reader; a target
+  // is reused by a later value of the same description once free.
+  const size_t n = valueDesc.size();
+  std::vector<uint32_t> lastUse(n);
+  for (size_t v = 0; v < n; ++v) lastUse[v] = uint32_t(v);  // value v is written by pass v
+  for (size_t p = 0; p < program->passes.size(); ++p)
+    for (const ExecInput& in : program->passes[p].inputs)
+      if (in.kind == ExecInput::Kind::Value) lastUse[in.index] = std::max(lastUse[in.index], uint32_t(p));
+  program->valueTarget.assign(n, -1);
+  const uint32_t outputValue = program->passes.back().value;
+  for (size_t v = 0; v < n; ++v) {
+    plan.unsharedBytes += v == outputValue ? 0 : textureBytes(valueDesc[v]);
+    if (v == outputValue) continue;
+    int32_t chosen = -1;
+    for (size_t t = 0; t < plan.targets.size() && chosen < 0; ++t)
+      if (sameDesc(plan.targets[t].desc, valueDesc[v]) && plan.targets[t].lastPass < v) chosen = int32_t(t);
+    if (chosen < 0) {
+      plan.targets.push_back({valueDesc[v], textureBytes(valueDesc[v]), uint32_t(v), lastUse[v], 0});
+      chosen = int32_t(plan.targets.size() - 1);
+    }
+    PlanTarget& t = plan.targets[size_t(chosen)];
+    t.lastPass = lastUse[v];
+    t.sharedBy += 1;
+    program->valueTarget[v] = chosen;
+  }
+  for (const auto& t : plan.targets) plan.targetBytes += t.bytes;
+  for (size_t p = 0; p < plan.passes.size(); ++p) plan.passes[p].target = program->valueTarget[program->passes[p].value];
+  plan.outputDesc = valueDesc[outputValue];
+  for (ExecPass& ep : program->passes) ep.bound.assign(ep.inputs.size(), PassInput{});
+  plan.compilations = compilations_;
+  return program;
+}
+
+Result<Plan> Chain::plan(const TextureDesc& input) {
+  if (!program_ || !sameDesc(program_->input, input)) {
+    auto built = buildProgram(input);
+    if (!built) return built.error();
+    program_ = std::move(*built);
+  }
+  return program_->plan;
+}
+
+Status Chain::realise(Program& program) {
+  pool_->releaseAll();
+  program.targets.clear();
+  for (const PlanTarget& t : program.plan.targets) {
+    auto tex = pool_->acquire(t.desc);
+    if (!tex) return tex.error();
+    program.targets.push_back(*tex);
+  }
+  pool_->trim();
+  // Fused programs no plan uses any more are released.
+  for (size_t i = 0; i < fused_.size(); ++i) {
+    if (fused_[i]->usedByPlan) continue;
+    for (PipelineHandle& h : fused_[i]->pipelines)
+      if (h) device_.destroyPipeline(h), h = {};
+  }
+  if (!program.passthrough && (!output_ || !sameDesc(outputDesc_, program.plan.outputDesc))) {
+    if (output_) device_.destroyTexture(output_);
+    output_ = {};
+    auto tex = device_.createTexture(program.plan.outputDesc);
+    if (!tex) return tex.error();
+    output_ = *tex;
+    outputDesc_ = program.plan.outputDesc;
+  }
+  for (ExecPass& ep : program.passes) {
+    if (ep.fused >= 0) {
+      FusedProgram& fp = *fused_[size_t(ep.fused)];
+      PipelineHandle& slot = fp.pipelines[size_t(ep.output.format)];
+      if (!slot) {
+        PipelineDesc desc;
+        desc.vertexSpirv = registry_.vertexShader(fp.shader.reflection.readsTexcoord);
+        desc.fragmentSpirv = fp.shader.spirv;
+        desc.textureCount = uint32_t(ep.inputs.size());
+        desc.uniformBytes = fp.shader.reflection.uniformBytes;
+        desc.targetFormat = ep.output.format;
+        desc.debugName = "fused";
+        auto p = device_.createPipeline(desc);
+        if (!p) return p.error();
+        slot = *p;
+      }
+    } else {
+      auto p = pipelineFor(*effects_[ep.instance], ep.pass, ep.output.format);
+      if (!p) return p.error();
+    }
+  }
+  program.realised = true;
+  return okStatus();
+}
+
+Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
+  auto inputDesc = device_.describe(frame.color);
+  if (!inputDesc) return inputDesc.error();
+  if (!program_ || !sameDesc(program_->input, *inputDesc)) {
+    auto built = buildProgram(*inputDesc);
+    if (!built) return built.error();
+    program_ = std::move(*built);
+  }
+  Program& program = *program_;
+  if (!program.realised) POSTFX_TRY(realise(program));
+  if (program.passthrough) return frame.color;
+  const TextureHandle scene[] = {frame.depth, frame.normals, frame.velocity};
+  for (size_t s = 0; s < std::size(scene); ++s)
+    if (program.needsScene[s] && !scene[s])
+      return makeError(ErrorCode::InvalidArgument, std::string("the chain reads ") + kSceneSources[s] +
+                                                       " but FrameInputs does not supply it");
+  for (auto& inst : effects_) POSTFX_TRY(prepareResources(*inst));
+
+  for (ExecPass& ep : program.passes) {
+    for (size_t i = 0; i < ep.inputs.size(); ++i) {
+      const ExecInput& in = ep.inputs[i];
+      TextureHandle t;
+      switch (in.kind) {
+        case ExecInput::Kind::ChainInput: t = frame.color; break;
+        case ExecInput::Kind::Value: {
+          const int32_t target = program.valueTarget[in.index];
+          t = target < 0 ? output_ : program.targets[size_t(target)];
+          break;
+        }
+        case ExecInput::Kind::Resource: t = effects_[in.instance]->resources[in.index].texture; break;
+        case ExecInput::Kind::Scene: t = scene[in.index]; break;
+      }
+      ep.bound[i] = {t, in.filter};
+    }
+    const double reserved[][2] = {{double(ep.output.width), double(ep.output.height)},
+                                  {1.0 / ep.output.width, 1.0 / ep.output.height},
+                                  {double(ep.inputSize.width), double(ep.inputSize.height)},
+                                  {frame.time, 0},
+                                  {frame.dt, 0}};
+    for (const ReservedWrite& r : ep.reserved) writeUniform(ep.uniforms, r.slot, reserved[r.reserved]);
+    for (const ParamWrite& w : ep.params) writeUniform(ep.uniforms, w.slot, effects_[w.instance]->values[w.param].data());
+    PassDesc draw;
+    draw.pipeline = ep.fused >= 0 ? fused_[size_t(ep.fused)]->pipelines[size_t(ep.output.format)]
+                                  : effects_[ep.instance]->pipelines[ep.pass][size_t(ep.output.format)];
+    draw.inputs = ep.bound;
+    draw.uniforms = ep.uniforms;
+    const int32_t target = program.valueTarget[ep.value];
+    draw.target = target < 0 ? output_ : program.targets[size_t(target)];
+    POSTFX_TRY(device_.draw(draw));
+  }
+  POSTFX_TRY(device_.submit());
+  return output_;
+}
+
+}  // namespace postfx

@@ -1,0 +1,44 @@
+// Transient render targets, pooled by description. A plan's targets are
+// acquired from the pool when the plan is realised; targets no plan uses any
+// more are destroyed by trim(), so removing an effect returns its memory.
+#pragma once
+
+#include <vector>
+
+#include "postfx/device.hpp"
+
+namespace postfx {
+
+class TargetPool {
+ public:
+  explicit TargetPool(Device& device) : device_(device) {}
+  ~TargetPool();
+  TargetPool(const TargetPool&) = delete;
+  TargetPool& operator=(const TargetPool&) = delete;
+
+  // Marks every pooled texture free (the previous plan no longer holds them).
+  void releaseAll();
+  // A free texture of exactly `desc`, or a new one.
+  Result<TextureHandle> acquire(const TextureDesc& desc);
+  // Destroys the free textures.
+  void trim();
+
+  size_t textureCount() const { return entries_.size(); }
+  uint64_t bytes() const;
+
+ private:
+  struct Entry {
+    TextureDesc desc;
+    TextureHandle texture;
+    bool inUse = false;
+  };
+  Device& device_;
+  std::vector<Entry> entries_;
+};
+
+inline uint64_t textureBytes(const TextureDesc& d) { return uint64_t(d.width) * d.height * bytesPerPixel(d.format); }
+inline bool sameDesc(const TextureDesc& a, const TextureDesc& b) {
+  return a.width == b.width && a.height == b.height && a.format == b.format;
+}
+
+}  // namespace postfx

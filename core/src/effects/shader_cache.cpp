@@ -1,0 +1,235 @@
+// ShaderCache: lookup, include replay, compile-and-store, disk files; file
+// stamps. See shader_cache.hpp for the contracts; the disk encoding is in
+// shader_cache_file.cpp.
+#include "postfx/shader_cache.hpp"
+
+#include <spirv-tools/libspirv.h>
+
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+#if __has_include(<glslang/build_info.h>)
+#include <glslang/build_info.h>
+#endif
+
+namespace postfx {
+namespace fs = std::filesystem;
+
+uint64_t fnv1a64(std::string_view bytes, uint64_t seed) {
+  uint64_t h = seed;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+namespace {
+
+// File size and mtime, without reading. nullopt: not a readable regular file.
+std::optional<FileStamp> statFile(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  FileStamp s;
+  s.path = path.string();
+  s.mtime = fs::last_write_time(path, ec);
+  if (ec) return std::nullopt;
+  s.size = fs::file_size(path, ec);
+  if (ec) return std::nullopt;
+  return s;
+}
+
+std::optional<std::string> readAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  return text.str();
+}
+
+// Hashes a length-prefixed field, so ("ab","c") and ("a","bc") differ.
+uint64_t mix(uint64_t h, std::string_view field) {
+  const uint64_t n = field.size();
+  h = fnv1a64(std::string_view(reinterpret_cast<const char*>(&n), sizeof n), h);
+  return fnv1a64(field, h);
+}
+
+// What a compile or a replay resolved: per include, its path and (when it was
+// a file on disk) its stamp, taken before the read.
+struct Resolved {
+  std::vector<std::string> paths;  // by include record
+  std::vector<FileStamp> stamps;
+};
+
+// Resolves like compileShader: `custom` if set, else the includer's folder
+// then the built-in postfx/ headers. Records into `out`.
+std::optional<IncludedFile> resolveInclude(const IncludeResolver& custom, const std::string& name,
+                                           const std::string& includer, Resolved& out) {
+  std::optional<IncludedFile> file;
+  std::optional<FileStamp> stamp;
+  if (custom) {
+    file = custom(name, includer);
+    if (file) stamp = statFile(file->path);  // a custom resolver reads first: best effort
+  } else {
+    const fs::path candidate = (fs::path(includer).parent_path() / name).lexically_normal();
+    if (auto s = readStamped(candidate)) {
+      stamp = s->stamp;
+      file = IncludedFile{candidate.string(), std::move(s->text)};
+    } else {
+      file = builtinInclude(name);
+    }
+  }
+  if (!file) return std::nullopt;
+  if (stamp) {
+    stamp->path = file->path;
+    stamp->contentHash = fnv1a64(file->text);
+    out.stamps.push_back(std::move(*stamp));
+  }
+  out.paths.push_back(file->path);
+  return file;
+}
+
+// The includer's index for a record: 0 for the main source, i+1 for include i.
+uint32_t includerIndex(const std::string& includer, const ShaderSource& source, const Resolved& seen) {
+  if (includer.empty() || includer == source.path) return 0;
+  for (size_t i = seen.paths.size(); i-- > 0;)
+    if (seen.paths[i] == includer) return uint32_t(i + 1);
+  return 0;
+}
+
+}  // namespace
+
+std::optional<StampedText> readStamped(const fs::path& path) {
+  auto stamp = statFile(path);
+  if (!stamp) return std::nullopt;
+  auto text = readAll(path);
+  if (!text) return std::nullopt;
+  stamp->contentHash = fnv1a64(*text);
+  return StampedText{std::move(*stamp), std::move(*text)};
+}
+
+bool fileUnchanged(FileStamp& stamp) {
+  auto now = statFile(stamp.path);
+  if (!now) return false;
+  if (now->mtime == stamp.mtime && now->size == stamp.size) return true;
+  auto text = readAll(stamp.path);
+  if (!text || fnv1a64(*text) != stamp.contentHash) return false;
+  stamp.mtime = now->mtime;  // a touch: remember, so the next check is one stat again
+  stamp.size = now->size;
+  return true;
+}
+
+const std::string& ShaderCache::compilerVersion() {
+  static const std::string version = [] {
+    std::string v = kCompilerTag;
+#ifdef GLSLANG_VERSION_MAJOR
+    v += " glslang " + std::to_string(GLSLANG_VERSION_MAJOR) + "." + std::to_string(GLSLANG_VERSION_MINOR) + "." +
+         std::to_string(GLSLANG_VERSION_PATCH) + GLSLANG_VERSION_FLAVOR;
+#endif
+    v += std::string(" ") + spvSoftwareVersionString();
+    return v;
+  }();
+  return version;
+}
+
+uint64_t ShaderCache::keyOf(const ShaderSource& source, const CompileOptions& options) {
+  uint64_t h = mix(kFnv1a64Offset, compilerVersion());
+  h = mix(h, source.text);
+  const char flags[3] = {char(source.language), char(source.stage), char(options.optimize)};
+  h = mix(h, std::string_view(flags, sizeof flags));
+  return mix(h, source.entry);
+}
+
+fs::path ShaderCache::diskPath(uint64_t key) const {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(key));
+  return diskDir_ / (std::string(hex) + ".pfxspv");
+}
+
+std::optional<ShaderCache::Compiled> ShaderCache::validate(const Entry& entry, const ShaderSource& source,
+                                                           const IncludeResolver& resolve) const {
+  Resolved seen;
+  for (const IncludeRecord& inc : entry.includes) {
+    if (inc.includer > seen.paths.size()) return std::nullopt;
+    const std::string& from = inc.includer == 0 ? source.path : seen.paths[inc.includer - 1];
+    auto file = resolveInclude(resolve, inc.name, from, seen);
+    if (!file || fnv1a64(file->text) != inc.textHash) return std::nullopt;
+  }
+  Compiled out;
+  out.shader.spirv = entry.spirv;
+  out.shader.reflection = entry.reflection;
+  out.shader.dependencies.push_back(source.path);
+  for (auto& p : seen.paths) out.shader.dependencies.push_back(std::move(p));
+  out.includeStamps = std::move(seen.stamps);
+  return out;
+}
+
+Result<ShaderCache::Compiled> ShaderCache::compile(const ShaderSource& source, const CompileOptions& options) {
+  const uint64_t key = keyOf(source, options);
+  if (auto it = memory_.find(key); it != memory_.end()) {
+    if (auto hit = validate(it->second, source, options.resolveInclude)) {
+      ++stats_.memoryHits;
+      return std::move(*hit);
+    }
+  }
+  if (auto entry = readDisk(key)) {
+    if (auto hit = validate(*entry, source, options.resolveInclude)) {
+      ++stats_.diskHits;
+      memory_[key] = std::move(*entry);
+      return std::move(*hit);
+    }
+  }
+
+  // Compile, recording each include's name, includer and text hash.
+  Entry entry;
+  Resolved seen;
+  CompileOptions recording = options;
+  recording.resolveInclude = [&](const std::string& name, const std::string& includer) {
+    const uint32_t from = includerIndex(includer, source, seen);
+    auto file = resolveInclude(options.resolveInclude, name, includer, seen);
+    if (file) entry.includes.push_back({name, from, fnv1a64(file->text)});
+    return file;
+  };
+  ++stats_.compilations;
+  auto compiled = compileShader(source, recording);
+  if (!compiled) return compiled.error();
+  entry.spirv = compiled->spirv;
+  entry.reflection = compiled->reflection;
+  writeDisk(key, entry);
+  memory_[key] = std::move(entry);
+  return Compiled{std::move(*compiled), std::move(seen.stamps)};
+}
+
+std::optional<ShaderCache::Entry> ShaderCache::readDisk(uint64_t key) const {
+  if (diskDir_.empty()) return std::nullopt;
+  auto bytes = readAll(diskPath(key));
+  if (!bytes) return std::nullopt;
+  return decodeEntry(key, *bytes);
+}
+
+void ShaderCache::writeDisk(uint64_t key, const Entry& entry) const {
+  if (diskDir_.empty()) return;
+  std::error_code ec;
+  fs::create_directories(diskDir_, ec);
+  const fs::path target = diskPath(key);
+  // A unique temporary name in the same folder, so the rename is atomic and
+  // concurrent writers (other processes) never share one.
+  fs::path temp = target;
+  temp += ".tmp" + std::to_string(std::random_device{}());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    const std::string bytes = encodeEntry(key, entry);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+    out.close();
+    if (!out) {
+      fs::remove(temp, ec);
+      return;
+    }
+  }
+  fs::rename(temp, target, ec);
+  if (ec) fs::remove(temp, ec);
+}
+
+}  // namespace postfx
