@@ -46,6 +46,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/effects_test.cpp
     gpu/cross_backend_test.cpp
     gpu/chain_errors_test.cpp
+    gpu/plan_test.cpp
     gpu/blur_test.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)

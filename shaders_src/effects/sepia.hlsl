@@ -1,24 +1,24 @@
 // Sepia (EFFECTS.md §2), both methods, per pixel; alpha passes through.
-// yiq: Y = dot(rec601, rgb'), I := i, Q := q, back to RGB, negatives clamped to 0.
+// yiq: Y = rec601 · rgb', I := i, Q := q, back to RGB, negatives clamped to 0.
 // lut: the same Y read through the generated tone texture (width W) at the
 //      texel-centre coordinate (Y * (W - 1) + 0.5) / W, so Y = 0 and Y = 1 hit
 //      the end entries exactly; linear filtering between entries.
+// A per-pixel effect (see monochrome.hlsl).
 #include "postfx/color.hlsli"
 
+#ifndef PFX_FUSED
 cbuffer Params : register(b0) {
   int method;   // 0 = yiq, 1 = lut
   int domain;   // 0 = display-encoded, 1 = linear light
   float i;
   float q;
 };
-
 Texture2D source : register(t0);
 Texture2D tone : register(t1);
-SamplerState source_sampler : register(s0);
-SamplerState tone_sampler : register(s1);
+SamplerState pfx_sampler : register(s0);
+#endif
 
-float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
-  float4 c = source.Load(int3(position.xy, 0));
+float4 sepia_pixel(float4 c) {
   float3 rgb = domain == 0 ? pfx_linear_to_srgb(c.rgb) : c.rgb;
   float y = pfx_dot3(PFX_REC601, rgb);
   float3 toned;
@@ -28,7 +28,13 @@ float4 main(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
     uint width, height;
     tone.GetDimensions(width, height);
     float u = (y * (width - 1) + 0.5) / width;
-    toned = tone.SampleLevel(tone_sampler, float2(u, 0.5), 0).rgb;
+    toned = tone.SampleLevel(pfx_sampler, float2(u, 0.5), 0).rgb;
   }
   return float4(domain == 0 ? pfx_srgb_to_linear(toned) : toned, c.a);
 }
+
+#ifndef PFX_FUSED
+float4 main(float4 position : SV_Position) : SV_Target {
+  return sepia_pixel(source.Load(int3(position.xy, 0)));
+}
+#endif

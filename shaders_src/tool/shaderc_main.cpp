@@ -116,14 +116,21 @@ int main(int argc, char** argv) {
       shaders.push_back(*compiled);
     }
     std::vector<std::vector<uint32_t>> words;
-    for (const auto& s : shaders) words.push_back(s.spirv);
+    std::vector<std::string> texts;
+    for (const auto& s : shaders) words.push_back(s.spirv), texts.push_back(s.source);
     auto linked = linkEffect(*desc, std::move(shaders));  // the binding check, at build time
     if (!linked) return fail(linked.error());
     cpp << bytesArray("kDescription", *source);
-    for (size_t i = 0; i < words.size(); ++i) cpp << wordsArray("kPass" + std::to_string(i), words[i]);
+    for (size_t i = 0; i < words.size(); ++i) {
+      cpp << wordsArray("kPass" + std::to_string(i), words[i]);
+      cpp << bytesArray("kSource" + std::to_string(i), texts[i]);
+    }
     cpp << "BuiltinEffect " << symbol << "() {\n  return {\"" << desc->name
         << "\", std::string_view(kDescription, sizeof(kDescription) - 1), {";
     for (size_t i = 0; i < words.size(); ++i) cpp << (i ? ", " : "") << "kPass" << i;
+    cpp << "}, {";
+    for (size_t i = 0; i < words.size(); ++i)
+      cpp << (i ? ", " : "") << "std::string_view(kSource" << i << ", sizeof(kSource" << i << ") - 1)";
     cpp << "}};\n}\n";
   } else {
     std::cerr << "postfx-shaderc: unknown mode '" << mode << "'\n";

@@ -79,7 +79,9 @@ Error errorOf(const Result<T>& r) {
 const std::string kEffects = POSTFX_TEST_EFFECTS_DIR;
 
 TEST_P(ChainTest, InsertApplyRemove) {
-  Chain chain(device(), testRegistry());
+  ChainOptions unfused;  // so that removing the copy leaves the same passes
+  unfused.fuse = false;
+  Chain chain(device(), testRegistry(), unfused);
   auto empty = chain.apply({texture_, 0, 0});
   ASSERT_TRUE(empty.ok());
   EXPECT_EQ(*empty, texture_) << "an empty chain returns its input";

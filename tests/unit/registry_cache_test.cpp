@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 #include "postfx/registry.hpp"
@@ -88,6 +89,7 @@ TEST_F(RegistryCache, IdenticalShaderTextCompilesOnce) {
   EXPECT_EQ(r.compileStats().compilations, 1u);
   EXPECT_EQ(r.compileStats().memoryHits, 1u);
   EXPECT_EQ(a->passes[0].spirv, b->passes[0].spirv);
+  EXPECT_EQ(b->passes[0].sourceText, kCopy) << "a hit carries the source text, like a compile";
   EXPECT_NE(b->dependencies[1].find("b.hlsl"), std::string::npos) << "dependencies are b's own paths";
 }
 
@@ -121,6 +123,7 @@ TEST_F(RegistryCache, RestartWithTheDiskCacheCompilesNothing) {
   EXPECT_EQ(restarted.compileStats().diskHits, 1u);
   EXPECT_EQ(def->passes[0].spirv, words);
   EXPECT_EQ(def->passes[0].reflection.textureSlots, 1u) << "reflection comes back from the file too";
+  EXPECT_EQ(def->passes[0].sourceText, kCopy);
 }
 
 TEST_F(RegistryCache, CorruptCacheFileIsIgnoredAndRewritten) {
@@ -245,4 +248,21 @@ TEST(ShaderCacheFile, DecodesWhatItEncodes) {
   EXPECT_FALSE(ShaderCache::decodeEntry(8, bytes)) << "another key's file";
   for (size_t n = 0; n < bytes.size(); ++n)
     EXPECT_FALSE(ShaderCache::decodeEntry(7, std::string_view(bytes).substr(0, n))) << "truncated to " << n;
+}
+
+TEST(ShaderCacheResult, IsWhatCompileShaderGives) {
+  const std::string dir = POSTFX_TEST_EFFECTS_DIR;
+  for (const std::string name : {"copy", "vignette", "sampled_copy", "uv_probe"}) {
+    Registry r(kNoVertexShader, kNoVertexShader);
+    auto def = r.load(dir + "/" + name + ".pfx");
+    ASSERT_TRUE(def.ok()) << def.error().describe();
+    std::ifstream in(dir + "/" + name + ".hlsl", std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    auto direct = compileShader({dir + "/" + name + ".hlsl", text});
+    ASSERT_TRUE(direct.ok()) << direct.error().describe();
+    EXPECT_EQ(direct->spirv, (*def)->passes[0].spirv) << name;
+    EXPECT_EQ(direct->source, (*def)->passes[0].sourceText) << name;
+    const auto& deps = (*def)->dependencies;
+    EXPECT_EQ(direct->dependencies, std::vector<std::string>(deps.begin() + 1, deps.end())) << name;
+  }
 }

@@ -63,6 +63,7 @@ struct ShaderReflection {
 };
 
 struct CompiledShader {
+  std::string source;  // the main source text it was compiled from
   std::vector<uint32_t> spirv;
   ShaderReflection reflection;
   std::vector<std::string> dependencies;  // every file read, main source first

@@ -118,6 +118,8 @@ inline constexpr const char* kSceneSources[] = {"scene:depth", "scene:normals", 
 
 struct CompiledPass {
   PassDescription desc;
+  std::string sourcePath;   // the shader as read (fusion recompiles per-pixel effects)
+  std::string sourceText;
   std::vector<uint32_t> spirv;
   ShaderReflection reflection;
   std::vector<UniformSlot> paramSlots;     // indexed like EffectDescription::params

@@ -22,6 +22,7 @@ struct BuiltinEffect {
   std::string_view name;
   std::string_view descriptionJson;
   std::vector<std::span<const uint32_t>> passSpirv;
+  std::vector<std::string_view> passSource;  // each pass's shader text (for fusion)
 };
 
 struct EffectSummary {

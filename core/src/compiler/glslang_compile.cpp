@@ -97,6 +97,7 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
   const EShMessages messages = EShMessages(EShMsgSpvRules | EShMsgVulkanRules |
                                            (hlsl ? EShMsgReadHlsl | EShMsgHlslOffsets : 0));
   CompiledShader out;
+  out.source = source.text;
   out.dependencies.push_back(source.path);
   Includer includer(options.resolveInclude, out.dependencies, source.path);
   if (!shader.parse(GetDefaultResources(), 100, false, messages, includer))

@@ -50,6 +50,8 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
     const PassDescription& pass = desc.passes[p];
     CompiledPass cp;
     cp.desc = pass;
+    cp.sourcePath = shaders[p].dependencies.empty() ? pass.shader : shaders[p].dependencies.front();
+    cp.sourceText = shaders[p].source;
     cp.spirv = std::move(shaders[p].spirv);
     cp.reflection = std::move(shaders[p].reflection);
     cp.paramSlots.assign(desc.params.size(), UniformSlot{});

@@ -89,9 +89,12 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const Buil
   if (desc->passes.size() != b.passSpirv.size())
     return makeError(ErrorCode::InvalidArgument, "built-in '" + desc->name + "' was embedded with a different pass count");
   std::vector<CompiledShader> shaders;
-  for (const auto& words : b.passSpirv) {
+  for (size_t p = 0; p < b.passSpirv.size(); ++p) {
+    const auto& words = b.passSpirv[p];
     CompiledShader s;
     s.spirv.assign(words.begin(), words.end());
+    if (p < b.passSource.size()) s.source = std::string(b.passSource[p]);
+    s.dependencies.push_back("<built-in>/" + desc->passes[p].shader);
     auto r = reflectShader(s.spirv);
     if (!r) return r.error();
     s.reflection = std::move(*r);

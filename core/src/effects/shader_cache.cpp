@@ -158,6 +158,7 @@ std::optional<ShaderCache::Compiled> ShaderCache::validate(const Entry& entry, c
     if (!file || fnv1a64(file->text) != inc.textHash) return std::nullopt;
   }
   Compiled out;
+  out.shader.source = source.text;  // what compileShader would set
   out.shader.spirv = entry.spirv;
   out.shader.reflection = entry.reflection;
   out.shader.dependencies.push_back(source.path);
