@@ -47,6 +47,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/cross_backend_test.cpp
     gpu/chain_errors_test.cpp
     gpu/plan_test.cpp
+    gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
@@ -76,4 +77,15 @@ if(POSTFX_BUILD_TOOLS AND POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   add_dependencies(postfx_cli_tests postfx)
   postfx_warnings(postfx_cli_tests)
   gtest_discover_tests(postfx_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+endif()
+
+# --- Steady state: a counting operator new, so its own binary ----------------
+if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
+  add_executable(postfx_steady_state_tests steady/steady_state_test.cpp)
+  target_link_libraries(postfx_steady_state_tests PRIVATE postfx::core postfx::gl postfx::vulkan postfx::support
+                        GTest::gtest_main)
+  target_compile_definitions(postfx_steady_state_tests PRIVATE
+    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
+  postfx_warnings(postfx_steady_state_tests)
+  gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "gpu;steady")
 endif()

@@ -94,6 +94,19 @@ class Chain {
   // The parameter declarations of an effect in the chain.
   Result<std::vector<ParamDesc>> params(EffectHandle effect) const;
 
+  // Hot reload: for every effect loaded from a file, checks whether its .pfx,
+  // shaders or includes changed on disk (one stat per file when nothing did);
+  // a changed effect that loads is swapped in, keeping the values of
+  // parameters that still exist with the same type and range; one that fails
+  // keeps running as it was and its error is reported. Call it when the host
+  // wants (e.g. once a second): it is not part of apply(), which must not
+  // touch the file system. Parameter changes never need it.
+  struct ReloadReport {
+    std::vector<EffectHandle> reloaded;
+    std::vector<Error> errors;  // file:line:col of what failed to load
+  };
+  ReloadReport reloadChanged();
+
   // A disabled effect stays in the chain (and keeps its parameters) but the
   // plan culls it.
   Status setEnabled(EffectHandle effect, bool enabled);
@@ -121,6 +134,8 @@ class Chain {
   void release(Instance& instance);
   Status prepareResources(Instance& instance);
   Result<PipelineHandle> pipelineFor(Instance& instance, size_t pass, Format format);
+  Result<std::unique_ptr<Instance>> instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                const ParamOverrides& params);
   Result<std::unique_ptr<Program>> buildProgram(const TextureDesc& input);
   Result<int32_t> fusedProgramFor(const std::vector<uint32_t>& instances);
   Status realise(Program& program);
@@ -135,7 +150,7 @@ class Chain {
   std::unique_ptr<class TargetPool> pool_;
   TextureHandle output_;
   TextureDesc outputDesc_{};
-  uint32_t compilations_ = 0;          // fused-pass compilations by this chain
+  uint32_t compilations_ = 0;          // shader compilations caused by this chain (loads, fusion)
   uint32_t nextHandle_ = 1;
 };
 

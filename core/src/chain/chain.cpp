@@ -118,11 +118,59 @@ Result<PipelineHandle> Chain::pipelineFor(Instance& inst, size_t passIndex, Form
 Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverrides& params, Position where) {
   auto position = resolvePosition(where);
   if (!position) return position.error();
+  const size_t compiledBefore = registry_.compileStats().compilations;
   auto def = registry_.load(nameOrPath);
+  compilations_ += uint32_t(registry_.compileStats().compilations - compiledBefore);
   if (!def) return def.error();
+  auto inst = instantiate(*def, params);
+  if (!inst) return inst.error();
+  (*inst)->handle = EffectHandle{nextHandle_++};
+  const EffectHandle handle = (*inst)->handle;
+  effects_.insert(effects_.begin() + std::ptrdiff_t(*position), std::move(*inst));
+  invalidate();
+  return handle;
+}
 
+Chain::ReloadReport Chain::reloadChanged() {
+  ReloadReport report;
+  for (auto& slot : effects_) {
+    const size_t compiledBefore = registry_.compileStats().compilations;
+    auto fresh = registry_.reloadIfChanged(*slot->def);
+    compilations_ += uint32_t(registry_.compileStats().compilations - compiledBefore);
+    if (!fresh) {
+      report.errors.push_back(fresh.error());
+      continue;
+    }
+    if (!*fresh) continue;
+    // Carry over parameter values that still fit the new declarations.
+    ParamOverrides keep;
+    const auto& oldParams = slot->def->desc.params;
+    for (const ParamDesc& p : (**fresh)->desc.params) {
+      for (size_t i = 0; i < oldParams.size(); ++i) {
+        if (oldParams[i].name != p.name || oldParams[i].type != p.type) continue;
+        const ParamValue v = toValue(oldParams[i], slot->values[i]);
+        if (checkParam(p, v).ok()) keep.emplace_back(p.name, v);
+      }
+    }
+    auto inst = instantiate(**fresh, keep);
+    if (!inst) {
+      report.errors.push_back(inst.error());
+      continue;
+    }
+    (*inst)->handle = slot->handle;
+    (*inst)->enabled = slot->enabled;
+    release(*slot);
+    slot = std::move(*inst);
+    report.reloaded.push_back(slot->handle);
+    invalidate();
+  }
+  return report;
+}
+
+Result<std::unique_ptr<Chain::Instance>> Chain::instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                            const ParamOverrides& params) {
   auto inst = std::make_unique<Instance>();
-  inst->def = *def;
+  inst->def = std::move(def);
   const EffectDescription& d = inst->def->desc;
   for (const auto& p : d.params) inst->values.push_back(p.defaultValue);
   for (const auto& [name, value] : params) {
@@ -134,7 +182,7 @@ Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverr
     inst->values[size_t(it - d.params.begin())] = *c;
   }
   // Device objects: on any failure release what was made, leave the chain as it was.
-  auto fail = [&](Error e) -> Result<EffectHandle> {
+  auto fail = [&](Error e) -> Result<std::unique_ptr<Instance>> {
     release(*inst);
     return e;
   };
@@ -157,11 +205,7 @@ Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverr
     auto p = pipelineFor(*inst, i, cp.desc.format.value_or(options_.intermediateFormat));
     if (!p) return fail(p.error());
   }
-  inst->handle = EffectHandle{nextHandle_++};
-  const EffectHandle handle = inst->handle;
-  effects_.insert(effects_.begin() + std::ptrdiff_t(*position), std::move(inst));
-  invalidate();
-  return handle;
+  return inst;
 }
 
 Status Chain::remove(EffectHandle effect) {

@@ -68,6 +68,19 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
   program->input = input;
   program->needsScene.assign(std::size(kSceneSources), 0);
   Plan& plan = program->plan;
+  // Fused programs of definitions no longer in the chain (removed, reloaded) go.
+  for (size_t f = 0; f < fused_.size();) {
+    const bool stale = std::any_of(fused_[f]->defs.begin(), fused_[f]->defs.end(), [&](const EffectDefinition* d) {
+      return std::none_of(effects_.begin(), effects_.end(), [&](const auto& e) { return e->def.get() == d; });
+    });
+    if (stale) {
+      for (PipelineHandle& h : fused_[f]->pipelines)
+        if (h) device_.destroyPipeline(h);
+      fused_.erase(fused_.begin() + std::ptrdiff_t(f));
+    } else {
+      ++f;
+    }
+  }
   for (auto& f : fused_) f->usedByPlan = false;
 
   // 1. Units: culling disabled and identity effects; runs of per-pixel effects.
