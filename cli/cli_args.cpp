@@ -1,11 +1,14 @@
 #include "cli_args.hpp"
 
+#include <cstdio>
+
 namespace postfx::cli {
 
 const char* usage() {
   return "usage:\n"
          "  postfx apply [--backend vulkan|gl] [--effect NAME[:key=value...]]... [--effects-dir DIR]...\n"
          "               [--format rgba8|rgba8_srgb|rgba16f|rgba32f] IN.png|IN.hdr OUT.png\n"
+         "  postfx plan [--backend vulkan|gl] [--effect ...]... [--size WxH] [--input-format F] [--no-fuse] [--no-cull]\n"
          "  postfx list [--effects-dir DIR]...\n"
          "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n";
 }
@@ -30,14 +33,14 @@ Result<EffectArg> parseEffectArg(const std::string& text) {
 
 Result<Args> parseArgs(int argc, char** argv) {
   Args a;
-  if (argc < 2) return makeError(ErrorCode::InvalidArgument, "missing command (apply, list)");
+  if (argc < 2) return makeError(ErrorCode::InvalidArgument, "missing command (apply, plan, list)");
   a.command = argv[1];
   if (a.command == "help" || a.command == "--help" || a.command == "-h") {
     a.command = "help";
     return a;
   }
-  if (a.command != "apply" && a.command != "list")
-    return makeError(ErrorCode::InvalidArgument, "unknown command '" + a.command + "' (apply, list)");
+  if (a.command != "apply" && a.command != "list" && a.command != "plan")
+    return makeError(ErrorCode::InvalidArgument, "unknown command '" + a.command + "' (apply, plan, list)");
   std::vector<std::string> positional;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -65,6 +68,22 @@ Result<Args> parseArgs(int argc, char** argv) {
       auto v = value("--format");
       if (!v) return v.error();
       a.outputFormat = *v;
+    } else if (arg == "--no-fuse") {
+      a.fuse = false;
+    } else if (arg == "--no-cull") {
+      a.cull = false;
+    } else if (arg == "--size") {
+      auto v = value("--size");
+      if (!v) return v.error();
+      unsigned w = 0, h = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(v->c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384)
+        return makeError(ErrorCode::InvalidArgument, "--size '" + *v + "': expected WIDTHxHEIGHT, 1..16384");
+      a.width = w, a.height = h;
+    } else if (arg == "--input-format") {
+      auto v = value("--input-format");
+      if (!v) return v.error();
+      a.inputFormat = *v;
     } else if (arg.rfind("--", 0) == 0) {
       return makeError(ErrorCode::InvalidArgument, "unknown option '" + arg + "'");
     } else {

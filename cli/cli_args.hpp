@@ -14,12 +14,16 @@ struct EffectArg {
 };
 
 struct Args {
-  std::string command;  // "apply" | "list" | "help"
+  std::string command;  // "apply" | "plan" | "list" | "help"
   std::string backend = "vulkan";
   std::vector<EffectArg> effects;
   std::vector<std::string> searchPaths;
   std::string input, output;
   std::string outputFormat;  // empty: the input's
+  bool fuse = true;          // --no-fuse
+  bool cull = true;          // --no-cull
+  uint32_t width = 1920, height = 1080;  // plan: --size WxH
+  std::string inputFormat = "rgba8_srgb";  // plan: --input-format
 };
 
 // --effect NAME[:key=value[:key=value...]] (vector values: key=a,b,c)

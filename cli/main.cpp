@@ -37,6 +37,44 @@ int list(Registry& registry) {
   return 0;
 }
 
+// Inserts the --effect list, parsing each key=value against the effect's own
+// parameter declarations.
+Status insertEffects(Chain& chain, Registry& registry, const std::vector<cli::EffectArg>& effects) {
+  for (const cli::EffectArg& e : effects) {
+    auto def = registry.load(e.name);
+    if (!def) return def.error();
+    ParamOverrides overrides;
+    for (const auto& [key, text] : e.params) {
+      const auto& params = (*def)->desc.params;
+      auto it = std::find_if(params.begin(), params.end(), [&](const ParamDesc& p) { return p.name == key; });
+      if (it == params.end())
+        return makeError(ErrorCode::UnknownParameter, "effect '" + e.name + "' has no parameter '" + key + "'");
+      auto v = parseParamText(*it, text);
+      if (!v) return v.error();
+      overrides.emplace_back(key, *v);
+    }
+    auto h = chain.insert(e.name, overrides);
+    if (!h) return h.error();
+  }
+  return okStatus();
+}
+
+int plan(const cli::Args& args, Registry& registry) {
+  auto format = parseFormat(args.inputFormat);
+  if (!format) return fail(makeError(ErrorCode::InvalidArgument, "--input-format '" + args.inputFormat + "' is not a format"));
+  auto headless = cli::createHeadless(args.backend);
+  if (!headless) return fail(headless.error());
+  ChainOptions options;
+  options.fuse = args.fuse;
+  options.cull = args.cull;
+  Chain chain((*headless)->device(), registry, options);
+  if (auto s = insertEffects(chain, registry, args.effects); !s) return fail(s.error());
+  auto p = chain.plan({args.width, args.height, *format});
+  if (!p) return fail(p.error());
+  std::cout << p->describe();
+  return 0;
+}
+
 int apply(const cli::Args& args, Registry& registry) {
   std::optional<Format> outFormat;
   if (!args.outputFormat.empty()) {
@@ -53,24 +91,9 @@ int apply(const cli::Args& args, Registry& registry) {
   Device& device = (*headless)->device();
   ChainOptions options;
   options.outputFormat = outFormat;
+  options.fuse = args.fuse;
   Chain chain(device, registry, options);
-  for (const cli::EffectArg& e : args.effects) {
-    // Parameters are parsed against the effect's own declarations.
-    auto def = registry.load(e.name);
-    if (!def) return fail(def.error());
-    ParamOverrides overrides;
-    for (const auto& [key, text] : e.params) {
-      const auto& params = (*def)->desc.params;
-      auto it = std::find_if(params.begin(), params.end(), [&](const ParamDesc& p) { return p.name == key; });
-      if (it == params.end())
-        return fail(makeError(ErrorCode::UnknownParameter, "effect '" + e.name + "' has no parameter '" + key + "'"));
-      auto v = parseParamText(*it, text);
-      if (!v) return fail(v.error());
-      overrides.emplace_back(key, *v);
-    }
-    auto h = chain.insert(e.name, overrides);
-    if (!h) return fail(h.error());
-  }
+  if (auto s = insertEffects(chain, registry, args.effects); !s) return fail(s.error());
   auto input = device.createTexture({image->width, image->height, image->format});
   if (!input) return fail(input.error());
   if (auto s = device.upload(*input, image->bytes); !s) return fail(s.error());
@@ -102,5 +125,6 @@ int main(int argc, char** argv) {
   Registry registry = Registry::withBuiltins();
   for (const auto& dir : args->searchPaths) registry.addSearchPath(dir);
   if (args->command == "list") return list(registry);
+  if (args->command == "plan") return plan(*args, registry);
   return apply(*args, registry);
 }

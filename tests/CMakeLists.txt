@@ -32,7 +32,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     support/compare.cpp
     support/gpu_fixture.cpp
     reference/reference_effects.cpp
-    reference/reference_blur.cpp)
+    reference/reference_blur.cpp
+    reference/reference_tonemap.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -49,6 +50,9 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/plan_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
+    gpu/tonemap_test.cpp
+    gpu/edges_test.cpp
+    reference/reference_edges.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE

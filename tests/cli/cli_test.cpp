@@ -130,6 +130,7 @@ void expectOneLineError(const CliRun& r, int code, const std::string& needle) {
 
 TEST(CliErrors, BadArgumentsGetOneLineAndExit2) {
   expectOneLineError(run(""), 2, "missing command");
+  expectOneLineError(run("plan --size 10y10"), 2, "WIDTHxHEIGHT");
   expectOneLineError(run("render"), 2, "unknown command");
   expectOneLineError(run("apply --backend d3d9 a.png b.png"), 2, "d3d9");
   expectOneLineError(run("apply --effect sepia a.png"), 2, "IN and OUT");

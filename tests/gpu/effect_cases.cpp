@@ -1,6 +1,7 @@
 #include "gpu/effect_cases.hpp"
 
 #include "postfx/support/test_images.hpp"
+#include "reference/reference_tonemap.hpp"
 
 namespace postfx::testing {
 
@@ -32,6 +33,24 @@ const std::vector<EffectCase>& effectCases() {
     // Between effects the chain stores RGBA16F (ChainOptions::intermediateFormat).
     c.push_back({"sepia_then_monochrome", {{"sepia", {}}, {"monochrome", {}}},
                  [](const PixelsD& in) { return monochrome(decode(encode(sepia(in, {}), Format::RGBA16F)), {}); }});
+    // Tone mapping (EFFECTS.md §8); the non-finite and extreme cases are in tonemap_test.cpp.
+    c.push_back({"tonemap_aces", {{"tonemap", {}}}, [](const PixelsD& in) { return tonemap(in, {}); }});
+    c.push_back({"tonemap_reinhard", {{"tonemap", {{"curve", std::string("reinhard")}}}},
+                 [](const PixelsD& in) { TonemapParams p; p.curve = "reinhard"; return tonemap(in, p); }});
+    c.push_back({"tonemap_reinhard_white", {{"tonemap", {{"curve", std::string("reinhard_white")}, {"white", 2.0}}}},
+                 [](const PixelsD& in) {
+                   TonemapParams p;
+                   p.curve = "reinhard_white", p.white = 2.0;
+                   return tonemap(in, p);
+                 }});
+    c.push_back({"tonemap_exposure_minus2", {{"tonemap", {{"exposure", -2.0}}}},
+                 [](const PixelsD& in) { TonemapParams p; p.exposure = -2.0; return tonemap(in, p); }});
+    c.push_back({"tonemap_clamp_exposure_1_5", {{"tonemap", {{"curve", std::string("clamp")}, {"exposure", 1.5}}}},
+                 [](const PixelsD& in) {
+                   TonemapParams p;
+                   p.curve = "clamp", p.exposure = 1.5;
+                   return tonemap(in, p);
+                 }});
     return c;
   }();
   return cases;

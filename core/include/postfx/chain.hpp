@@ -66,6 +66,9 @@ struct ChainOptions {
   // Fuse consecutive per-pixel effects into one generated pass (their
   // results then skip the fp16 intermediate between them).
   bool fuse = true;
+  // Cull effects whose parameters make them the identity and passes nothing
+  // reads (disabled effects are always skipped). Off: for comparisons.
+  bool cull = true;
 };
 
 struct ChainEntry {

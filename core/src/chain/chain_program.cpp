@@ -91,7 +91,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       plan.culled.push_back({inst.def->desc.name, "disabled"});
       continue;
     }
-    if (inst.isIdentity()) {
+    if (options_.cull && inst.isIdentity()) {
       std::string why = "identity:";
       for (const auto& c : inst.def->desc.identityWhen) why += " " + c.param;
       plan.culled.push_back({inst.def->desc.name, why + " at the identity value"});
@@ -171,7 +171,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
     const Instance& inst = *effects_[ii];
     const auto& passes = inst.def->passes;
     // Passes nothing reads (backwards from the effect's last pass) are culled.
-    std::vector<bool> live(passes.size(), false);
+    std::vector<bool> live(passes.size(), !options_.cull);
     live.back() = true;
     for (size_t p = passes.size(); p-- > 0;) {
       if (!live[p]) continue;

@@ -1,0 +1,94 @@
+// CPU references of edges_color_difference and sobel. Straightforward double
+// loops over clamped neighbourhoods; nothing shared with the shaders.
+#include "reference/reference_edges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace postfx::reference {
+
+namespace {
+
+struct Clamped {
+  const PixelsD& img;
+  const double* at(int x, int y) const {
+    return img.at(uint32_t(std::clamp(x, 0, int(img.width) - 1)), uint32_t(std::clamp(y, 0, int(img.height) - 1)));
+  }
+};
+
+}  // namespace
+
+double relativeLuminance(const double* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
+
+PixelsD edgesColorDifference(const PixelsD& in, const ColorDifferenceParams& p) {
+  PixelsD out{in.width, in.height, std::vector<double>(in.rgba.size())};
+  const Clamped src{in};
+  static constexpr int kNeighbours[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  for (int y = 0; y < int(in.height); ++y)
+    for (int x = 0; x < int(in.width); ++x) {
+      const double* c = src.at(x, y);
+      double sum = 0.0;
+      for (const auto& n : kNeighbours) {
+        const double* v = src.at(x + n[0], y + n[1]);
+        for (int ch = 0; ch < 3; ++ch) sum += std::fabs(c[ch] - v[ch]);
+      }
+      double* o = out.at(uint32_t(x), uint32_t(y));
+      o[0] = o[1] = o[2] = p.gain * sum;
+      o[3] = 1.0;
+    }
+  return out;
+}
+
+SobelGradients sobelGradients(const PixelsD& in) {
+  SobelGradients g{in.width, in.height, {}, {}, {}, {}};
+  const size_t n = size_t(in.width) * in.height;
+  g.gx.resize(n), g.gy.resize(n), g.sx.resize(n), g.sy.resize(n);
+  const Clamped src{in};
+  // Separable form: Gx = smooth_y(diff_x(Y)), Gy = smooth_x(diff_y(Y)).
+  static constexpr double kSmooth[3] = {1, 2, 1};
+  static constexpr double kDiff[3] = {-1, 0, 1};
+  for (int y = 0; y < int(in.height); ++y)
+    for (int x = 0; x < int(in.width); ++x) {
+      double gx = 0, gy = 0, sx = 0, sy = 0;
+      for (int j = -1; j <= 1; ++j)
+        for (int i = -1; i <= 1; ++i) {
+          const double lum = relativeLuminance(src.at(x + i, y + j));
+          const double wx = kDiff[i + 1] * kSmooth[j + 1];
+          const double wy = kSmooth[i + 1] * kDiff[j + 1];
+          gx += wx * lum;
+          gy += wy * lum;
+          sx += std::fabs(wx * lum);
+          sy += std::fabs(wy * lum);
+        }
+      const size_t k = size_t(y) * in.width + size_t(x);
+      g.gx[k] = gx, g.gy[k] = gy, g.sx[k] = sx, g.sy[k] = sy;
+    }
+  return g;
+}
+
+PixelsD sobel(const PixelsD& in, const SobelParams& p) {
+  const SobelGradients g = sobelGradients(in);
+  PixelsD out{in.width, in.height, std::vector<double>(in.rgba.size())};
+  for (size_t k = 0; k < g.gx.size(); ++k) {
+    const double gx = g.gx[k], gy = g.gy[k];
+    const double squared = gx * gx + gy * gy;
+    const double m = p.gain * (p.norm == "l1" ? std::fabs(gx) + std::fabs(gy) : std::sqrt(squared));
+    double* o = &out.rgba[k * 4];
+    if (p.output == "direction") {
+      o[0] = squared > 0.0 ? (std::atan2(gy, gx) + std::numbers::pi) / (2.0 * std::numbers::pi) : 0.0;
+      o[1] = m;
+      o[2] = 0.0;
+    } else if (p.output == "gradient") {
+      o[0] = p.gain * gx;
+      o[1] = p.gain * gy;
+      o[2] = m;
+    } else {
+      o[0] = o[1] = o[2] = m;
+    }
+    o[3] = 1.0;
+  }
+  return out;
+}
+
+}  // namespace postfx::reference
