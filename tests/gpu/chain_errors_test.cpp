@@ -103,6 +103,17 @@ TEST_P(ChainTest, InsertApplyRemove) {
   EXPECT_EQ(std::get<std::string>(*chain.param(*sepia, "method")), "lut");
 }
 
+TEST_P(ChainTest, RunsGlslEffects) {
+  Chain chain(device(), testRegistry());
+  auto inv = chain.insert("glsl_invert");
+  ASSERT_TRUE(inv.ok()) << inv.error().describe();
+  const Image out = applyAndRead(chain);
+  for (size_t i = 0; i < out.bytes.size(); ++i)
+    ASSERT_EQ(out.bytes[i], i % 4 == 3 ? input_.bytes[i] : 255 - input_.bytes[i]) << i;
+  ASSERT_TRUE(chain.setParam(*inv, "amount", 0.0).ok());
+  EXPECT_EQ(applyAndRead(chain).bytes, input_.bytes);
+}
+
 TEST_P(ChainTest, RefusesUnknownNames) {
   Chain chain(device(), testRegistry());
   ASSERT_TRUE(chain.insert("sepia").ok());

@@ -208,6 +208,32 @@ TEST_P(PlanTest, TheSecondFrameCreatesAndCompilesNothing) {
   device().destroyTexture(t);
 }
 
+TEST_P(PlanTest, FeedbackReadsThePreviousFrame) {
+  for (bool last : {true, false}) {
+    Chain chain(device(), testRegistry());
+    auto fb = chain.insert("feedback_mix");
+    ASSERT_TRUE(fb.ok()) << fb.error().describe();
+    if (!last) ASSERT_TRUE(chain.insert("sepia", {{"domain", std::string("linear")}, {"i", 0.0}}).ok());
+    const Plan p = planOf(chain, {4, 2, Format::RGBA8_UNORM});
+    EXPECT_TRUE(p.inputs.previousFrames);
+    Image white(4, 2, Format::RGBA8_UNORM), black(4, 2, Format::RGBA8_UNORM);
+    for (auto& b : white.bytes) b = 200;
+    for (size_t i = 3; i < black.bytes.size(); i += 4) black.bytes[i] = 200;
+    const TextureHandle w = upload(white), k = upload(black);
+    auto out = chain.apply({w});
+    ASSERT_TRUE(out.ok()) << out.error().describe();
+    EXPECT_EQ(read(*out).bytes[0], 200) << "first frame: no history yet";
+    out = chain.apply({k});
+    ASSERT_TRUE(out.ok());
+    EXPECT_NEAR(read(*out).bytes[0], 100, last ? 0 : 1);
+    out = chain.apply({k});
+    ASSERT_TRUE(out.ok());
+    EXPECT_NEAR(read(*out).bytes[0], 50, last ? 0 : 1);
+    device().destroyTexture(w);
+    device().destroyTexture(k);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, PlanTest, ::testing::ValuesIn(backendNames()), backendName);
 
 }  // namespace

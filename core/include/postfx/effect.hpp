@@ -35,8 +35,10 @@ struct ResourceDesc {
 
 struct PassInputDesc {
   // "input" (the effect's input image), the name of an earlier pass of this
-  // effect, the name of a resource, or a scene buffer the renderer supplies:
-  // "scene:depth", "scene:normals", "scene:velocity".
+  // effect, the name of a resource, a scene buffer the renderer supplies
+  // ("scene:depth", "scene:normals", "scene:velocity"), or "previous": the
+  // effect's own output of the previous frame (zero before the first frame;
+  // the reserved uniform pfx_history_valid says which).
   std::string source = "input";
   Filter filter = Filter::Nearest;
 };
@@ -100,6 +102,7 @@ inline constexpr ReservedUniform kReservedUniforms[] = {
     {"pfx_input_size", UniformType::Float2},   // size of the texture at t0
     {"pfx_time", UniformType::Float},          // FrameInputs::time, seconds
     {"pfx_dt", UniformType::Float},            // FrameInputs::dt, seconds (may be 0)
+    {"pfx_history_valid", UniformType::Float}, // 1 when "previous" holds an earlier frame, else 0
 };
 
 // Where a parameter lives in a pass's cbuffer (absent when the pass does not use it).
@@ -110,7 +113,8 @@ struct UniformSlot {
 
 // Where a pass input comes from, resolved at link time.
 struct InputSource {
-  enum class Kind : uint8_t { EffectInput, Pass, Resource, Scene } kind = Kind::EffectInput;
+  // Previous: this effect's own output from the previous frame (feedback).
+  enum class Kind : uint8_t { EffectInput, Pass, Resource, Scene, Previous } kind = Kind::EffectInput;
   uint32_t index = 0;  // Pass: pass index; Resource: resource index; Scene: SceneBuffer
 };
 enum class SceneBuffer : uint8_t { Depth = 0, Normals = 1, Velocity = 2 };

@@ -19,6 +19,7 @@ struct PlanInputs {
   bool normals = false;    // "scene:normals"
   bool velocity = false;   // "scene:velocity"
   bool time = false;       // some pass reads pfx_time or pfx_dt
+  bool previousFrames = false;  // some effect reads its previous output (the chain keeps it)
 };
 
 struct PlanPass {

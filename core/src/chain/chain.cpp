@@ -41,6 +41,8 @@ void Chain::release(Instance& inst) {
   for (auto& r : inst.resources)
     if (r.texture) device_.destroyTexture(r.texture);
   inst.resources.clear();
+  for (TextureHandle& h : inst.history)
+    if (h) device_.destroyTexture(h), h = {};
 }
 
 void Chain::invalidate() { program_.reset(); }

@@ -30,15 +30,21 @@ struct Chain::Instance {
     bool dirty = true;
   };
   std::vector<Resource> resources;
+  // Feedback ("previous" inputs): the effect's output, kept two frames deep.
+  bool readsPrevious = false;
+  std::array<TextureHandle, 2> history{};
+  TextureDesc historyDesc{};
+  uint32_t current = 0;       // history[current] is written this frame
+  bool historyValid = false;  // history[1 - current] holds a real frame
 
   bool isIdentity() const;  // every identity_when condition holds
 };
 
 // Where a pass input comes from at run time.
 struct ExecInput {
-  enum class Kind : uint8_t { ChainInput, Value, Resource, Scene } kind = Kind::ChainInput;
+  enum class Kind : uint8_t { ChainInput, Value, Resource, Scene, Previous } kind = Kind::ChainInput;
   uint32_t index = 0;     // Value: value id; Resource: resource index; Scene: SceneBuffer
-  uint32_t instance = 0;  // Resource: owning instance (index into effects_)
+  uint32_t instance = 0;  // Resource, Previous: owning instance (index into effects_)
   Filter filter = Filter::Nearest;
 };
 
@@ -69,9 +75,13 @@ struct ExecPass {
 struct Chain::Program {
   TextureDesc input{};
   std::vector<ExecPass> passes;
-  std::vector<int32_t> valueTarget;       // per value: index into targets, -1: the output
+  // Per value: index into targets; -1: the chain's output texture;
+  // <= -2: the history of instance (-2 - v), for effects that read "previous".
+  std::vector<int32_t> valueTarget;
   std::vector<TextureHandle> targets;     // realised from the pool
   std::vector<uint8_t> needsScene;        // per SceneBuffer: 1 if read
+  std::vector<std::pair<uint32_t, TextureDesc>> historyDescs;  // (instance, desc) of feedback effects
+  bool outputIsHistory = false;           // the chain's output is a feedback effect's history
   bool realised = false;
   bool passthrough = false;               // nothing runs: output = input
   Plan plan;

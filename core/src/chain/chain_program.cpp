@@ -128,6 +128,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
         return {r.width, 1, r.format};
       }
       case ExecInput::Kind::Scene: return currentDesc;
+      case ExecInput::Kind::Previous: return currentDesc;
     }
     return input;
   };
@@ -205,6 +206,10 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
             in.kind = ExecInput::Kind::Scene, in.index = s.index;
             program->needsScene[s.index] = 1;
             break;
+          case InputSource::Kind::Previous:
+            in.kind = ExecInput::Kind::Previous, in.instance = ii;
+            plan.inputs.previousFrames = true;
+            break;
         }
         ep.inputs.push_back(in);
       }
@@ -272,7 +277,23 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       if (in.kind == ExecInput::Kind::Value) lastUse[in.index] = std::max(lastUse[in.index], uint32_t(p));
   program->valueTarget.assign(n, -1);
   const uint32_t outputValue = program->passes.back().value;
+  // An effect that reads "previous" writes its last pass into its own
+  // two-deep history instead of a pooled target (or the output texture).
+  std::vector<bool> persistent(n, false);
+  for (size_t p = 0; p < program->passes.size(); ++p) {
+    const ExecPass& ep = program->passes[p];
+    const Instance& inst = *effects_[ep.instance];
+    const bool readsPrevious = ep.fused < 0 && std::any_of(inst.def->passes.begin(), inst.def->passes.end(), [](const CompiledPass& cp) {
+      return std::any_of(cp.inputSources.begin(), cp.inputSources.end(),
+                         [](const InputSource& s) { return s.kind == InputSource::Kind::Previous; });
+    });
+    if (readsPrevious && ep.pass + 1 == inst.def->passes.size()) {
+      persistent[ep.value] = true;
+      program->valueTarget[ep.value] = -2 - int32_t(ep.instance);
+    }
+  }
   for (size_t v = 0; v < n; ++v) {
+    if (persistent[v]) continue;
     plan.unsharedBytes += v == outputValue ? 0 : textureBytes(valueDesc[v]);
     if (v == outputValue) continue;
     int32_t chosen = -1;
@@ -288,8 +309,12 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
     program->valueTarget[v] = chosen;
   }
   for (const auto& t : plan.targets) plan.targetBytes += t.bytes;
-  for (size_t p = 0; p < plan.passes.size(); ++p) plan.passes[p].target = program->valueTarget[program->passes[p].value];
+  for (size_t p = 0; p < plan.passes.size(); ++p)
+    plan.passes[p].target = std::max(-1, program->valueTarget[program->passes[p].value]);
   plan.outputDesc = valueDesc[outputValue];
+  program->outputIsHistory = persistent[outputValue];
+  for (size_t p = 0; p < program->passes.size(); ++p)
+    if (persistent[program->passes[p].value]) program->historyDescs.push_back({program->passes[p].instance, valueDesc[program->passes[p].value]});
   for (ExecPass& ep : program->passes) ep.bound.assign(ep.inputs.size(), PassInput{});
   plan.compilations = compilations_;
   return program;
@@ -319,7 +344,25 @@ Status Chain::realise(Program& program) {
     for (PipelineHandle& h : fused_[i]->pipelines)
       if (h) device_.destroyPipeline(h), h = {};
   }
-  if (!program.passthrough && (!output_ || !sameDesc(outputDesc_, program.plan.outputDesc))) {
+  for (const auto& [index, desc] : program.historyDescs) {
+    Instance& inst = *effects_[index];
+    inst.readsPrevious = true;
+    if (inst.history[0] && sameDesc(inst.historyDesc, desc)) continue;
+    for (TextureHandle& h : inst.history) {
+      if (h) device_.destroyTexture(h);
+      h = {};
+      auto tex = device_.createTexture(desc);
+      if (!tex) return tex.error();
+      h = *tex;
+      // Defined contents before the first frame: zero.
+      POSTFX_TRY(device_.upload(h, std::vector<uint8_t>(textureBytes(desc), 0)));
+    }
+    inst.historyDesc = desc;
+    inst.historyValid = false;
+    inst.current = 0;
+  }
+  if (!program.passthrough && !program.outputIsHistory &&
+      (!output_ || !sameDesc(outputDesc_, program.plan.outputDesc))) {
     if (output_) device_.destroyTexture(output_);
     output_ = {};
     auto tex = device_.createTexture(program.plan.outputDesc);
@@ -352,6 +395,15 @@ Status Chain::realise(Program& program) {
   return okStatus();
 }
 
+TextureHandle Chain::targetOf(const Program& program, int32_t target) const {
+  if (target == -1) return output_;
+  if (target <= -2) {
+    const Instance& inst = *effects_[size_t(-2 - target)];
+    return inst.history[inst.current];
+  }
+  return program.targets[size_t(target)];
+}
+
 Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
   auto inputDesc = device_.describe(frame.color);
   if (!inputDesc) return inputDesc.error();
@@ -376,9 +428,10 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
       TextureHandle t;
       switch (in.kind) {
         case ExecInput::Kind::ChainInput: t = frame.color; break;
-        case ExecInput::Kind::Value: {
-          const int32_t target = program.valueTarget[in.index];
-          t = target < 0 ? output_ : program.targets[size_t(target)];
+        case ExecInput::Kind::Value: t = targetOf(program, program.valueTarget[in.index]); break;
+        case ExecInput::Kind::Previous: {
+          const Instance& owner = *effects_[in.instance];
+          t = owner.history[1 - owner.current];
           break;
         }
         case ExecInput::Kind::Resource: t = effects_[in.instance]->resources[in.index].texture; break;
@@ -390,7 +443,8 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
                                   {1.0 / ep.output.width, 1.0 / ep.output.height},
                                   {double(ep.inputSize.width), double(ep.inputSize.height)},
                                   {frame.time, 0},
-                                  {frame.dt, 0}};
+                                  {frame.dt, 0},
+                                  {effects_[ep.instance]->historyValid ? 1.0 : 0.0, 0}};
     for (const ReservedWrite& r : ep.reserved) writeUniform(ep.uniforms, r.slot, reserved[r.reserved]);
     for (const ParamWrite& w : ep.params) writeUniform(ep.uniforms, w.slot, effects_[w.instance]->values[w.param].data());
     PassDesc draw;
@@ -398,12 +452,17 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
                                   : effects_[ep.instance]->pipelines[ep.pass][size_t(ep.output.format)];
     draw.inputs = ep.bound;
     draw.uniforms = ep.uniforms;
-    const int32_t target = program.valueTarget[ep.value];
-    draw.target = target < 0 ? output_ : program.targets[size_t(target)];
+    draw.target = targetOf(program, program.valueTarget[ep.value]);
     POSTFX_TRY(device_.draw(draw));
   }
   POSTFX_TRY(device_.submit());
-  return output_;
+  const TextureHandle result = targetOf(program, program.valueTarget[program.passes.back().value]);
+  for (const auto& [index, desc] : program.historyDescs) {
+    Instance& inst = *effects_[index];
+    inst.current ^= 1u;
+    inst.historyValid = true;
+  }
+  return result;
 }
 
 }  // namespace postfx
