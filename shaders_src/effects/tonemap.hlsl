@@ -17,7 +17,7 @@
 //                     https://knarkowicz.wordpress.com/2016/01/06/aces-filmic-tone-mapping-curve/
 //      clamp          y = saturate(x)
 //   alpha passes through, NaN alpha -> 0. The output is never NaN and never Inf.
-// Documented outputs (exposure 0): NaN -> 0; -Inf and negatives -> 0; +Inf -> 1
+// Documented outputs (at any exposure): NaN -> 0; -Inf and negatives -> 0; +Inf -> 1
 // (aces, reinhard, clamp) or 65504 in that channel (reinhard_white, white <= 1e4).
 // Written-out products and pfx_dot3 (never dot()) keep GL and Vulkan identical.
 // A per-pixel effect (see monochrome.hlsl): everything but tonemap_pixel is

@@ -21,8 +21,13 @@
 // are < 1e-4 LSB, so only values within that of a rounding boundary move; an
 // angle may add its bound, in LSB); RGBA16F the bound plus 1 fp16 ulp
 // (llvmpipe writes fp16 toward zero); RGBA32F the bound plus 2⁻²⁴ relative.
-// Measured on llvmpipe (printed, "worst ..."): see the report in the output;
-// RGBA8 0-1 LSB, float targets a small fraction of the bound ("of bound").
+// Measured on llvmpipe/lavapipe, all three backends alike (printed, "worst
+// ..."): RGBA8 <= 1 LSB everywhere (0 for sobel l2 magnitude; the 1s are
+// ties such as gain 3.5 on codes); RGBA16F <= 1 fp16 ulp at the result plus
+// the fp32 cancellation (<= 0.998 of the bound; 1.4 ulp / 4.2 ulp at small
+// Gy, Gx·3 values); RGBA32F <= 0.14 of the bound (1.2e-5 abs on values near
+// 100, 2.6e-6 for sobel); atan2 1.5e-5 rad. Every pixel whose reference
+// gradient is exactly 0 is exactly 0 on the GPU too (checked, bound 0).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,8 +46,8 @@ namespace postfx::testing {
 namespace {
 
 const double kEps = std::ldexp(1.0, -24);
-// Mesa lowers atan2 to a polynomial (nir_atan2); its worst error is ~1e-5 rad
-// (printed by the tests); the allowance has 10x headroom.
+// Mesa lowers atan2 to a polynomial (nir_atan2): measured 1.5e-5 rad worst
+// (DirectionAngleError prints it); the allowance has ~6x headroom.
 constexpr double kAtan2Error = 1e-4;
 
 struct Input {
@@ -65,16 +70,21 @@ using Bound = std::function<double(size_t pixel, int channel)>;
 struct Measured {
   double maxAbs = 0.0;    // shader-view units
   double maxLsb = 0.0;    // RGBA8: codes
+  double maxUlp = 0.0;    // RGBA16F: fp16 ulps at the reference's magnitude
   double maxRatio = 0.0;  // error / allowed
   size_t failures = 0, nonFinite = 0;
+  size_t undefinedAngles = 0;  // direction values whose bound is >= half a turn (|G| ~ 0): not in the maxima
   std::string worst;
   void merge(const Measured& o) {
-    maxAbs = std::max(maxAbs, o.maxAbs), maxLsb = std::max(maxLsb, o.maxLsb), maxRatio = std::max(maxRatio, o.maxRatio);
-    failures += o.failures, nonFinite += o.nonFinite;
+    maxAbs = std::max(maxAbs, o.maxAbs), maxLsb = std::max(maxLsb, o.maxLsb), maxUlp = std::max(maxUlp, o.maxUlp);
+    maxRatio = std::max(maxRatio, o.maxRatio);
+    failures += o.failures, nonFinite += o.nonFinite, undefinedAngles += o.undefinedAngles;
   }
   std::string describe() const {
     std::ostringstream s;
-    s << "max |err| " << maxAbs << ", max LSB " << maxLsb << ", " << maxRatio << " of bound";
+    s << "max |err| " << maxAbs << ", max LSB " << maxLsb << ", max fp16 ulp " << maxUlp << ", " << maxRatio
+      << " of bound";
+    if (undefinedAngles) s << ", " << undefinedAngles << " angles at |G| ~ 0 unchecked";
     if (failures) s << ", " << failures << " over bound";
     if (nonFinite) s << ", " << nonFinite << " non-finite";
     if (!worst.empty()) s << " (worst: " << worst << ")";
@@ -103,6 +113,10 @@ Measured measure(const Image& gpu, const PixelsD& ref, const Bound& bound, bool 
     }
     const bool wrap = circularR && ch == 0;
     const double b = bound(pixel, ch);
+    if (wrap && b >= 0.5) {  // the reference's gradient is 0 or within rounding of it: any angle is right
+      ++m.undefinedAngles;
+      continue;
+    }
     double err, allowed;
     if (eightBit) {
       double lsb = std::fabs(double(gpu.bytes[i]) - double(refImage.bytes[i]));
@@ -116,6 +130,7 @@ Measured measure(const Image& gpu, const PixelsD& ref, const Bound& bound, bool 
       const double write = gpu.format == Format::RGBA16F ? halfUlp(std::fabs(ev) + b) : kEps * std::fabs(ev);
       allowed = b + write;
     }
+    if (gpu.format == Format::RGBA16F) m.maxUlp = std::max(m.maxUlp, err / halfUlp(ev));
     const double ratio = allowed > 0 ? err / allowed : (err > 0 ? INFINITY : 0.0);
     if (ratio > m.maxRatio) {
       std::ostringstream w;
@@ -266,8 +281,10 @@ Bound sobelBound(const PixelsD& in, const SobelCase& c) {
     ey[k] = c.gain * y + kEps * c.gain * std::fabs(g.gy[k]);
     em[k] = c.gain * (x + y + 4 * kEps * mag) + kEps * c.gain * mag;
     const double l2 = std::hypot(g.gx[k], g.gy[k]);
-    const double angle = l2 > 0 ? (x + y) / l2 + kAtan2Error : INFINITY;
-    et[k] = std::min(1.0, angle / (2 * std::numbers::pi) + 4 * kEps);
+    // A zero reference gradient must give exactly 0 (the GPU sees the same
+    // texel values, so its sums cancel exactly too).
+    const double angle = l2 > 0 ? (x + y) / l2 + kAtan2Error : 0.0;
+    et[k] = l2 > 0 ? std::min(1.0, angle / (2 * std::numbers::pi) + 4 * kEps) : 0.0;
   }
   const std::string output = c.output;
   return [=](size_t pixel, int ch) -> double {

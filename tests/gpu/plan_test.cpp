@@ -213,7 +213,9 @@ TEST_P(PlanTest, FeedbackReadsThePreviousFrame) {
     Chain chain(device(), testRegistry());
     auto fb = chain.insert("feedback_mix");
     ASSERT_TRUE(fb.ok()) << fb.error().describe();
-    if (!last) ASSERT_TRUE(chain.insert("sepia", {{"domain", std::string("linear")}, {"i", 0.0}}).ok());
+    if (!last) {
+      ASSERT_TRUE(chain.insert("sepia", {{"domain", std::string("linear")}, {"i", 0.0}}).ok());
+    }
     const Plan p = planOf(chain, {4, 2, Format::RGBA8_UNORM});
     EXPECT_TRUE(p.inputs.previousFrames);
     Image white(4, 2, Format::RGBA8_UNORM), black(4, 2, Format::RGBA8_UNORM);
@@ -232,6 +234,21 @@ TEST_P(PlanTest, FeedbackReadsThePreviousFrame) {
     device().destroyTexture(w);
     device().destroyTexture(k);
   }
+}
+
+TEST_P(PlanTest, APassCanReadItsOwnPreviousOutput) {
+  Chain chain(device(), testRegistry());
+  ASSERT_TRUE(chain.insert("frame_counter").ok());
+  const Plan p = planOf(chain, {4, 2, Format::RGBA8_UNORM});
+  EXPECT_TRUE(p.inputs.previousFrames);
+  Image img(4, 2, Format::RGBA8_UNORM);
+  const TextureHandle t = upload(img);
+  for (int expected : {64, 128, 191, 255, 255}) {
+    auto out = chain.apply({t});
+    ASSERT_TRUE(out.ok()) << out.error().describe();
+    EXPECT_EQ(read(*out).bytes[0], expected);
+  }
+  device().destroyTexture(t);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, PlanTest, ::testing::ValuesIn(backendNames()), backendName);

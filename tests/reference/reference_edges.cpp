@@ -45,22 +45,26 @@ SobelGradients sobelGradients(const PixelsD& in) {
   const size_t n = size_t(in.width) * in.height;
   g.gx.resize(n), g.gy.resize(n), g.sx.resize(n), g.sy.resize(n);
   const Clamped src{in};
-  // Separable form: Gx = smooth_y(diff_x(Y)), Gy = smooth_x(diff_y(Y)).
+  // Each gradient is (positive column/row) - (negative column/row), each side
+  // summed on its own with weights 1, 2, 1: where the two sides see the same
+  // values (a constant region, a 1x1 image) the difference is exactly 0, as
+  // it is in real arithmetic. (Accumulating the nine signed taps in one sum
+  // would round -Y - 2Y and leave 1e-17 residues with arbitrary angles.)
   static constexpr double kSmooth[3] = {1, 2, 1};
-  static constexpr double kDiff[3] = {-1, 0, 1};
   for (int y = 0; y < int(in.height); ++y)
     for (int x = 0; x < int(in.width); ++x) {
-      double gx = 0, gy = 0, sx = 0, sy = 0;
-      for (int j = -1; j <= 1; ++j)
-        for (int i = -1; i <= 1; ++i) {
-          const double lum = relativeLuminance(src.at(x + i, y + j));
-          const double wx = kDiff[i + 1] * kSmooth[j + 1];
-          const double wy = kSmooth[i + 1] * kDiff[j + 1];
-          gx += wx * lum;
-          gy += wy * lum;
-          sx += std::fabs(wx * lum);
-          sy += std::fabs(wy * lum);
-        }
+      double right = 0, left = 0, down = 0, up = 0;
+      for (int t = -1; t <= 1; ++t) {
+        const double w = kSmooth[t + 1];
+        right += w * relativeLuminance(src.at(x + 1, y + t));
+        left += w * relativeLuminance(src.at(x - 1, y + t));
+        down += w * relativeLuminance(src.at(x + t, y + 1));
+        up += w * relativeLuminance(src.at(x + t, y - 1));
+      }
+      // Luminance is >= 0 for the non-negative images the tests use; the
+      // fabs keeps sx/sy a sum of magnitudes regardless.
+      const double gx = right - left, gy = down - up;
+      const double sx = std::fabs(right) + std::fabs(left), sy = std::fabs(down) + std::fabs(up);
       const size_t k = size_t(y) * in.width + size_t(x);
       g.gx[k] = gx, g.gy[k] = gy, g.sx[k] = sx, g.sy[k] = sy;
     }

@@ -29,8 +29,9 @@ struct SobelParams {
 PixelsD sobel(const PixelsD& in, const SobelParams& p);
 
 // The unscaled gradients per pixel, and for error bounds the sums of the
-// absolute terms that make them up: sx = Σ|w_k|·|Y_k| over Gx's six taps,
-// sy likewise (the scale that fp32 rounding in a shader is relative to).
+// absolute terms that make them up: sx = |right column sum| + |left column
+// sum| (= Σ|w_k·Y_k| over Gx's six taps for Y >= 0), sy likewise: the scale
+// that fp32 rounding in a shader is relative to.
 struct SobelGradients {
   uint32_t width = 0, height = 0;
   std::vector<double> gx, gy, sx, sy;  // one per pixel, top row first

@@ -142,7 +142,7 @@ class Chain {
   Result<std::unique_ptr<Program>> buildProgram(const TextureDesc& input);
   Result<int32_t> fusedProgramFor(const std::vector<uint32_t>& instances);
   Status realise(Program& program);
-  TextureHandle targetOf(const Program& program, int32_t target) const;
+  TextureHandle targetOf(const Program& program, uint32_t value) const;
   void invalidate();
 
   Device& device_;

@@ -36,9 +36,10 @@ struct ResourceDesc {
 struct PassInputDesc {
   // "input" (the effect's input image), the name of an earlier pass of this
   // effect, the name of a resource, a scene buffer the renderer supplies
-  // ("scene:depth", "scene:normals", "scene:velocity"), or "previous": the
-  // effect's own output of the previous frame (zero before the first frame;
-  // the reserved uniform pfx_history_valid says which).
+  // ("scene:depth", "scene:normals", "scene:velocity"), or "previous" /
+  // "previous:<pass>": what the effect's last pass / the named pass (any
+  // pass of the effect, itself included) wrote in the previous frame (zero
+  // before the first frame; the reserved uniform pfx_history_valid says which).
   std::string source = "input";
   Filter filter = Filter::Nearest;
 };
@@ -113,7 +114,7 @@ struct UniformSlot {
 
 // Where a pass input comes from, resolved at link time.
 struct InputSource {
-  // Previous: this effect's own output from the previous frame (feedback).
+  // Previous: what pass `index` of this effect wrote in the previous frame.
   enum class Kind : uint8_t { EffectInput, Pass, Resource, Scene, Previous } kind = Kind::EffectInput;
   uint32_t index = 0;  // Pass: pass index; Resource: resource index; Scene: SceneBuffer
 };

@@ -41,8 +41,10 @@ void Chain::release(Instance& inst) {
   for (auto& r : inst.resources)
     if (r.texture) device_.destroyTexture(r.texture);
   inst.resources.clear();
-  for (TextureHandle& h : inst.history)
-    if (h) device_.destroyTexture(h), h = {};
+  for (auto& h : inst.history)
+    for (TextureHandle& t : h.texture)
+      if (t) device_.destroyTexture(t), t = {};
+  inst.history.clear();
 }
 
 void Chain::invalidate() { program_.reset(); }
@@ -201,6 +203,7 @@ Result<std::unique_ptr<Chain::Instance>> Chain::instantiate(std::shared_ptr<cons
   }
   if (auto s = prepareResources(*inst); !s) return fail(s.error());
   inst->pipelines.assign(inst->def->passes.size(), {});
+  inst->history.assign(inst->def->passes.size(), {});
   for (size_t i = 0; i < inst->def->passes.size(); ++i) {
     // One pipeline now, so that backend compile/link errors surface at insert.
     const CompiledPass& cp = inst->def->passes[i];

@@ -30,12 +30,15 @@ struct Chain::Instance {
     bool dirty = true;
   };
   std::vector<Resource> resources;
-  // Feedback ("previous" inputs): the effect's output, kept two frames deep.
-  bool readsPrevious = false;
-  std::array<TextureHandle, 2> history{};
-  TextureDesc historyDesc{};
-  uint32_t current = 0;       // history[current] is written this frame
-  bool historyValid = false;  // history[1 - current] holds a real frame
+  // Feedback ("previous" inputs): per pass that some pass reads as previous,
+  // its output kept two frames deep. Indexed by pass; empty where unused.
+  struct History {
+    std::array<TextureHandle, 2> texture{};
+    TextureDesc desc{};
+  };
+  std::vector<History> history;
+  uint32_t current = 0;       // texture[current] is written this frame
+  bool historyValid = false;  // texture[1 - current] holds a real frame
 
   bool isIdentity() const;  // every identity_when condition holds
 };
@@ -45,6 +48,7 @@ struct ExecInput {
   enum class Kind : uint8_t { ChainInput, Value, Resource, Scene, Previous } kind = Kind::ChainInput;
   uint32_t index = 0;     // Value: value id; Resource: resource index; Scene: SceneBuffer
   uint32_t instance = 0;  // Resource, Previous: owning instance (index into effects_)
+                          // (Previous: `index` is the pass whose history is read)
   Filter filter = Filter::Nearest;
 };
 
@@ -76,11 +80,16 @@ struct Chain::Program {
   TextureDesc input{};
   std::vector<ExecPass> passes;
   // Per value: index into targets; -1: the chain's output texture;
-  // <= -2: the history of instance (-2 - v), for effects that read "previous".
+  // -2: a history texture (valueHistory says whose), for "previous" inputs.
   std::vector<int32_t> valueTarget;
+  struct HistoryRef {
+    uint32_t instance = 0, pass = 0;
+    TextureDesc desc{};
+  };
+  std::vector<HistoryRef> valueHistory;  // per value; meaningful where valueTarget == -2
+  std::vector<HistoryRef> histories;     // every history the plan keeps
   std::vector<TextureHandle> targets;     // realised from the pool
   std::vector<uint8_t> needsScene;        // per SceneBuffer: 1 if read
-  std::vector<std::pair<uint32_t, TextureDesc>> historyDescs;  // (instance, desc) of feedback effects
   bool outputIsHistory = false;           // the chain's output is a feedback effect's history
   bool realised = false;
   bool passthrough = false;               // nothing runs: output = input

@@ -207,7 +207,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
             program->needsScene[s.index] = 1;
             break;
           case InputSource::Kind::Previous:
-            in.kind = ExecInput::Kind::Previous, in.instance = ii;
+            in.kind = ExecInput::Kind::Previous, in.instance = ii, in.index = s.index;
             plan.inputs.previousFrames = true;
             break;
         }
@@ -277,20 +277,23 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       if (in.kind == ExecInput::Kind::Value) lastUse[in.index] = std::max(lastUse[in.index], uint32_t(p));
   program->valueTarget.assign(n, -1);
   const uint32_t outputValue = program->passes.back().value;
-  // An effect that reads "previous" writes its last pass into its own
-  // two-deep history instead of a pooled target (or the output texture).
+  // A pass some pass reads as "previous" writes into its own two-deep
+  // history instead of a pooled target (or the output texture).
   std::vector<bool> persistent(n, false);
-  for (size_t p = 0; p < program->passes.size(); ++p) {
-    const ExecPass& ep = program->passes[p];
+  program->valueHistory.assign(n, {});
+  for (const ExecPass& ep : program->passes) {
+    if (ep.fused >= 0) continue;
     const Instance& inst = *effects_[ep.instance];
-    const bool readsPrevious = ep.fused < 0 && std::any_of(inst.def->passes.begin(), inst.def->passes.end(), [](const CompiledPass& cp) {
-      return std::any_of(cp.inputSources.begin(), cp.inputSources.end(),
-                         [](const InputSource& s) { return s.kind == InputSource::Kind::Previous; });
+    const bool kept = std::any_of(inst.def->passes.begin(), inst.def->passes.end(), [&](const CompiledPass& cp) {
+      return std::any_of(cp.inputSources.begin(), cp.inputSources.end(), [&](const InputSource& s) {
+        return s.kind == InputSource::Kind::Previous && s.index == ep.pass;
+      });
     });
-    if (readsPrevious && ep.pass + 1 == inst.def->passes.size()) {
-      persistent[ep.value] = true;
-      program->valueTarget[ep.value] = -2 - int32_t(ep.instance);
-    }
+    if (!kept) continue;
+    persistent[ep.value] = true;
+    program->valueTarget[ep.value] = -2;
+    program->valueHistory[ep.value] = {ep.instance, ep.pass, valueDesc[ep.value]};
+    program->histories.push_back(program->valueHistory[ep.value]);
   }
   for (size_t v = 0; v < n; ++v) {
     if (persistent[v]) continue;
@@ -313,8 +316,6 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
     plan.passes[p].target = std::max(-1, program->valueTarget[program->passes[p].value]);
   plan.outputDesc = valueDesc[outputValue];
   program->outputIsHistory = persistent[outputValue];
-  for (size_t p = 0; p < program->passes.size(); ++p)
-    if (persistent[program->passes[p].value]) program->historyDescs.push_back({program->passes[p].instance, valueDesc[program->passes[p].value]});
   for (ExecPass& ep : program->passes) ep.bound.assign(ep.inputs.size(), PassInput{});
   plan.compilations = compilations_;
   return program;
@@ -344,20 +345,20 @@ Status Chain::realise(Program& program) {
     for (PipelineHandle& h : fused_[i]->pipelines)
       if (h) device_.destroyPipeline(h), h = {};
   }
-  for (const auto& [index, desc] : program.historyDescs) {
-    Instance& inst = *effects_[index];
-    inst.readsPrevious = true;
-    if (inst.history[0] && sameDesc(inst.historyDesc, desc)) continue;
-    for (TextureHandle& h : inst.history) {
-      if (h) device_.destroyTexture(h);
-      h = {};
-      auto tex = device_.createTexture(desc);
+  for (const Program::HistoryRef& ref : program.histories) {
+    Instance& inst = *effects_[ref.instance];
+    Instance::History& h = inst.history[ref.pass];
+    if (h.texture[0] && sameDesc(h.desc, ref.desc)) continue;
+    for (TextureHandle& t : h.texture) {
+      if (t) device_.destroyTexture(t);
+      t = {};
+      auto tex = device_.createTexture(ref.desc);
       if (!tex) return tex.error();
-      h = *tex;
+      t = *tex;
       // Defined contents before the first frame: zero.
-      POSTFX_TRY(device_.upload(h, std::vector<uint8_t>(textureBytes(desc), 0)));
+      POSTFX_TRY(device_.upload(t, std::vector<uint8_t>(textureBytes(ref.desc), 0)));
     }
-    inst.historyDesc = desc;
+    h.desc = ref.desc;
     inst.historyValid = false;
     inst.current = 0;
   }
@@ -395,11 +396,13 @@ Status Chain::realise(Program& program) {
   return okStatus();
 }
 
-TextureHandle Chain::targetOf(const Program& program, int32_t target) const {
+TextureHandle Chain::targetOf(const Program& program, uint32_t value) const {
+  const int32_t target = program.valueTarget[value];
   if (target == -1) return output_;
-  if (target <= -2) {
-    const Instance& inst = *effects_[size_t(-2 - target)];
-    return inst.history[inst.current];
+  if (target == -2) {
+    const Program::HistoryRef& ref = program.valueHistory[value];
+    const Instance& inst = *effects_[ref.instance];
+    return inst.history[ref.pass].texture[inst.current];
   }
   return program.targets[size_t(target)];
 }
@@ -428,10 +431,10 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
       TextureHandle t;
       switch (in.kind) {
         case ExecInput::Kind::ChainInput: t = frame.color; break;
-        case ExecInput::Kind::Value: t = targetOf(program, program.valueTarget[in.index]); break;
+        case ExecInput::Kind::Value: t = targetOf(program, in.index); break;
         case ExecInput::Kind::Previous: {
           const Instance& owner = *effects_[in.instance];
-          t = owner.history[1 - owner.current];
+          t = owner.history[in.index].texture[1 - owner.current];
           break;
         }
         case ExecInput::Kind::Resource: t = effects_[in.instance]->resources[in.index].texture; break;
@@ -452,15 +455,18 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
                                   : effects_[ep.instance]->pipelines[ep.pass][size_t(ep.output.format)];
     draw.inputs = ep.bound;
     draw.uniforms = ep.uniforms;
-    draw.target = targetOf(program, program.valueTarget[ep.value]);
+    draw.target = targetOf(program, ep.value);
     POSTFX_TRY(device_.draw(draw));
   }
   POSTFX_TRY(device_.submit());
-  const TextureHandle result = targetOf(program, program.valueTarget[program.passes.back().value]);
-  for (const auto& [index, desc] : program.historyDescs) {
-    Instance& inst = *effects_[index];
-    inst.current ^= 1u;
-    inst.historyValid = true;
+  const TextureHandle result = targetOf(program, program.passes.back().value);
+  // Every effect with histories flips them once per frame.
+  for (const auto& inst : effects_) {
+    bool keeps = false;
+    for (const auto& h : inst->history) keeps = keeps || bool(h.texture[0]);
+    if (!keeps) continue;
+    inst->current ^= 1u;
+    inst->historyValid = true;
   }
   return result;
 }

@@ -287,7 +287,7 @@ class Parser {
       auto p = pass(root["passes"][i], pp);
       if (!p) return p.error();
       for (size_t k = 0; k < p->inputs.size(); ++k)
-        if (!known.count(p->inputs[k].source))
+        if (!known.count(p->inputs[k].source) && p->inputs[k].source.rfind("previous:", 0) != 0)
           return error(pp + "/inputs/" + std::to_string(k),
                        "input '" + p->inputs[k].source + "' is not 'input', a resource, or an earlier pass");
       if (known.count(p->name)) return error(pp + "/name", "pass name '" + p->name + "' is already used");
@@ -298,6 +298,15 @@ class Parser {
       known.insert(p->name);
       e.passes.push_back(std::move(*p));
     }
+    for (size_t i = 0; i < e.passes.size(); ++i)
+      for (size_t k = 0; k < e.passes[i].inputs.size(); ++k) {
+        const std::string& s = e.passes[i].inputs[k].source;
+        if (s.rfind("previous:", 0) != 0) continue;
+        const std::string name = s.substr(9);
+        if (std::none_of(e.passes.begin(), e.passes.end(), [&](const PassDescription& p) { return p.name == name; }))
+          return error("/passes/" + std::to_string(i) + "/inputs/" + std::to_string(k),
+                       "'" + s + "' names no pass of this effect");
+      }
     if (root.contains("identity_when")) {
       const json& iw = root["identity_when"];
       if (!iw.is_object()) return error("/identity_when", "identity_when maps parameter names to values");

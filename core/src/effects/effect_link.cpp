@@ -85,7 +85,9 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
     for (const PassInputDesc& in : pass.inputs) {
       InputSource source;
       bool found = in.source == "input";
-      if (in.source == "previous") source = {InputSource::Kind::Previous, 0}, found = true;
+      if (in.source == "previous") source = {InputSource::Kind::Previous, uint32_t(desc.passes.size() - 1)}, found = true;
+      for (size_t k = 0; k < desc.passes.size() && !found; ++k)
+        if (in.source == "previous:" + desc.passes[k].name) source = {InputSource::Kind::Previous, uint32_t(k)}, found = true;
       for (size_t k = 0; k < p && !found; ++k)
         if (desc.passes[k].name == in.source) { source = {InputSource::Kind::Pass, uint32_t(k)}; found = true; }
       for (size_t r = 0; r < desc.resources.size() && !found; ++r)
