@@ -30,9 +30,10 @@ const std::vector<EffectCase>& effectCases() {
                    p.method = "lut", p.i = -0.1, p.q = 0.15;
                    return sepia(in, p);
                  }});
-    // Between effects the chain stores RGBA16F (ChainOptions::intermediateFormat).
+    // Both are per-pixel: the chain fuses them into one pass, so no fp16
+    // intermediate stands between them (plan_test checks fused vs apart).
     c.push_back({"sepia_then_monochrome", {{"sepia", {}}, {"monochrome", {}}},
-                 [](const PixelsD& in) { return monochrome(decode(encode(sepia(in, {}), Format::RGBA16F)), {}); }});
+                 [](const PixelsD& in) { return monochrome(sepia(in, {}), {}); }});
     // Tone mapping (EFFECTS.md §8); the non-finite and extreme cases are in tonemap_test.cpp.
     c.push_back({"tonemap_aces", {{"tonemap", {}}}, [](const PixelsD& in) { return tonemap(in, {}); }});
     c.push_back({"tonemap_reinhard", {{"tonemap", {{"curve", std::string("reinhard")}}}},
