@@ -33,7 +33,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     support/gpu_fixture.cpp
     reference/reference_effects.cpp
     reference/reference_blur.cpp
-    reference/reference_tonemap.cpp)
+    reference/reference_tonemap.cpp
+    reference/reference_auto_exposure.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -48,10 +49,13 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/cross_backend_test.cpp
     gpu/chain_errors_test.cpp
     gpu/plan_test.cpp
+    gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
     gpu/tonemap_test.cpp
+    gpu/auto_exposure_test.cpp
     gpu/edges_test.cpp
+    gpu/host_integration_test.cpp
     reference/reference_edges.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)

@@ -2,6 +2,8 @@
 // rules, pooled and shared targets, and that a second frame creates nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "postfx/support/test_images.hpp"
 #include "support/compare.hpp"
 #include "support/counting_device.hpp"
@@ -100,7 +102,8 @@ TEST_P(PlanTest, DisabledAndIdentityEffectsAreCulled) {
   ASSERT_TRUE(chain.setEnabled(*sepia, false).ok());
   p = planOf(chain, k64);
   EXPECT_EQ(p.passes.size(), 2u);
-  EXPECT_EQ(p.culled.back().why, "disabled");
+  EXPECT_TRUE(std::any_of(p.culled.begin(), p.culled.end(),
+                          [](const PlanCulled& c) { return c.what == "sepia" && c.why == "disabled"; }));
   ASSERT_TRUE(chain.setEnabled(*blur, false).ok());
   p = planOf(chain, k64);
   EXPECT_TRUE(p.passes.empty());
@@ -248,6 +251,29 @@ TEST_P(PlanTest, APassCanReadItsOwnPreviousOutput) {
     ASSERT_TRUE(out.ok()) << out.error().describe();
     EXPECT_EQ(read(*out).bytes[0], expected);
   }
+  device().destroyTexture(t);
+}
+
+TEST_P(PlanTest, SkippedPassesForwardTheirInputAndDividedSizesFollowTheParameter) {
+  Chain chain(device(), testRegistry());
+  auto blur = chain.insert("gaussian_blur");
+  ASSERT_TRUE(blur.ok());
+  Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 2u) << "downsample 1: down and up skipped";
+  EXPECT_EQ(p.passes[1].output.width, 3u);
+  ASSERT_TRUE(chain.setParam(*blur, "downsample", std::string("4")).ok());
+  p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 4u);
+  EXPECT_EQ(p.passes[0].label, "gaussian_blur.down");
+  EXPECT_EQ(p.passes[0].output.width, 1u) << "ceil(3 / 4)";
+  EXPECT_EQ(p.passes[0].output.height, 130u) << "ceil(517 / 4)";
+  EXPECT_EQ(p.passes[2].output.height, 130u) << "the blur runs at the reduced size";
+  EXPECT_EQ(p.passes[3].output.width, 3u);
+  EXPECT_EQ(p.passes[3].output.height, 517u);
+  EXPECT_EQ(p.passes[3].target, -1) << "up writes the chain output";
+  const TextureHandle t = upload(encode(support::gradient(3, 517), Format::RGBA8_UNORM));
+  auto out = chain.apply({t});
+  ASSERT_TRUE(out.ok()) << out.error().describe();
   device().destroyTexture(t);
 }
 

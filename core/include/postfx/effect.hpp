@@ -44,11 +44,24 @@ struct PassInputDesc {
   Filter filter = Filter::Nearest;
 };
 
+// The effect is the identity when every listed parameter has the listed
+// value (e.g. blur with sigma 0): the chain's plan culls it.
+struct IdentityCondition {
+  std::string param;
+  ParamComponents value{};
+};
+
+// A pass is the identity when every listed parameter has the listed value:
+// the plan skips it and its readers read its first input instead.
+using SkipCondition = IdentityCondition;
+
 // The size of a pass's target. Rounding is ceil, never below 1 pixel, so a
 // chain of halvings of a 3×517 image goes 2×259, 1×130, 1×65, ... 1×1.
 struct SizeRule {
-  enum class Kind : uint8_t { Input, Scale, SameAs, Fixed } kind = Kind::Input;
+  enum class Kind : uint8_t { Input, Scale, SameAs, Fixed, DivideBy } kind = Kind::Input;
   double scale = 1.0;   // Scale: relative to the pass's first input
+  std::string divideBy; // DivideBy: the first input's size over this parameter's value
+                        // (an int, or an enum whose choices are numbers)
   std::string sameAs;   // SameAs: an earlier pass's name ("input": the effect's input)
   uint32_t width = 1, height = 1;  // Fixed
 };
@@ -61,15 +74,11 @@ struct PassDescription {
   std::vector<PassInputDesc> inputs;               // inputs[i] binds at register(t i)
   std::optional<Format> format;  // intermediate passes only; default: the chain's intermediate format
   SizeRule size;                 // default: the effect's input size
+  std::vector<SkipCondition> skipWhen;  // all hold: the pass is skipped
   SourceLocation where;          // of the pass in the effect file
 };
 
-// The effect is the identity when every listed parameter has the listed
-// value (e.g. blur with sigma 0): the chain's plan culls it.
-struct IdentityCondition {
-  std::string param;
-  ParamComponents value{};
-};
+
 
 struct EffectDescription {
   std::string name;

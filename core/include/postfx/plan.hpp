@@ -26,7 +26,8 @@ struct PlanPass {
   std::string label;                 // "sepia.main", or "fused(sepia+monochrome)"
   std::vector<uint32_t> effects;     // EffectHandle ids it implements (several when fused)
   TextureDesc output;
-  int32_t target = -1;               // index into Plan::targets; -1: the chain's output texture
+  int32_t target = -1;               // index into Plan::targets; -1: the chain's output
+                                     // texture; -2: a history kept for "previous" inputs
 };
 
 struct PlanTarget {

@@ -1,6 +1,7 @@
 // The chain's API: effect instances, their parameters and device objects.
 // Planning and running live in chain_program.cpp.
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 #include "chain/chain_internal.hpp"
@@ -9,8 +10,31 @@
 namespace postfx {
 
 bool Chain::Instance::isIdentity() const {
-  const auto& conditions = def->desc.identityWhen;
-  if (conditions.empty()) return false;
+  return !def->desc.identityWhen.empty() && conditionsHold(def->desc.identityWhen);
+}
+
+double Chain::Instance::numericValue(const std::string& name) const {
+  const auto& params = def->desc.params;
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (params[i].name != name) continue;
+    if (params[i].type == ParamType::Enum) return std::strtod(params[i].choices[size_t(values[i][0])].c_str(), nullptr);
+    return values[i][0];
+  }
+  return 1.0;
+}
+
+bool Chain::Instance::planRelevant(size_t param) const {
+  const std::string& name = def->desc.params[param].name;
+  auto named = [&](const std::vector<IdentityCondition>& cs) {
+    return std::any_of(cs.begin(), cs.end(), [&](const IdentityCondition& c) { return c.param == name; });
+  };
+  if (named(def->desc.identityWhen)) return true;
+  for (const auto& p : def->desc.passes)
+    if (named(p.skipWhen) || (p.size.kind == SizeRule::Kind::DivideBy && p.size.divideBy == name)) return true;
+  return false;
+}
+
+bool Chain::Instance::conditionsHold(const std::vector<IdentityCondition>& conditions) const {
   for (const IdentityCondition& c : conditions) {
     const auto& params = def->desc.params;
     for (size_t i = 0; i < params.size(); ++i) {
@@ -237,12 +261,12 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     if (params[i].name != name) continue;
     auto c = checkParam(params[i], value);
     if (!c) return c.error();
-    const bool wasIdentity = inst->isIdentity();
+    const bool changed = inst->values[i] != *c;
     inst->values[i] = *c;
     for (auto& r : inst->resources)
       for (const char* p : r.generator->params)
         if (name == p) r.dirty = true;
-    if (inst->isIdentity() != wasIdentity) invalidate();  // culling changes the plan
+    if (changed && inst->planRelevant(i)) invalidate();  // culling, skipping or sizes change
     return okStatus();
   }
   return makeError(ErrorCode::UnknownParameter,

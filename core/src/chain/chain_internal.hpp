@@ -40,7 +40,10 @@ struct Chain::Instance {
   uint32_t current = 0;       // texture[current] is written this frame
   bool historyValid = false;  // texture[1 - current] holds a real frame
 
-  bool isIdentity() const;  // every identity_when condition holds
+  bool isIdentity() const;  // every identity_when condition holds (and there is one)
+  bool conditionsHold(const std::vector<IdentityCondition>& conditions) const;
+  double numericValue(const std::string& param) const;  // an int, or an enum's choice as a number
+  bool planRelevant(size_t param) const;  // named by identity_when, skip_when or divide_by
 };
 
 // Where a pass input comes from at run time.

@@ -52,11 +52,13 @@ std::string Plan::describe() const {
   out << passes.size() << " pass(es), " << targets.size() << " transient target(s) = " << targetBytes
       << " B (unshared: " << unsharedBytes << " B), fused away: " << fusedPasses << ", compilations: " << compilations
       << "\n  inputs: color" << (inputs.depth ? ", depth" : "") << (inputs.normals ? ", normals" : "")
-      << (inputs.velocity ? ", velocity" : "") << (inputs.time ? ", time" : "") << "\n";
+      << (inputs.velocity ? ", velocity" : "") << (inputs.time ? ", time" : "")
+      << (inputs.previousFrames ? ", previous frames (kept by the chain)" : "") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) {
     const PlanPass& p = passes[i];
     out << "  pass " << i << ": " << p.label << " → " << p.output.width << "x" << p.output.height << " "
-        << toString(p.output.format) << (p.target < 0 ? " (output)" : " (target " + std::to_string(p.target) + ")")
+        << toString(p.output.format)
+        << (p.target == -1 ? " (output)" : p.target == -2 ? " (history)" : " (target " + std::to_string(p.target) + ")")
         << "\n";
   }
   for (const auto& c : culled) out << "  culled: " << c.what << " (" << c.why << ")\n";
@@ -143,6 +145,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       ep.instance = units[u].instances.front();
       ep.fused = *fused;
       ep.output = {currentDesc.width, currentDesc.height, lastUnit ? outputFormat : options_.intermediateFormat};
+      ep.inputSize = currentDesc;
       ep.inputs.push_back(current);
       for (const auto& r : fp.resources)
         ep.inputs.push_back({ExecInput::Kind::Resource, r.resource, units[u].instances[r.groupIndex], r.filter});
@@ -171,22 +174,60 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
     const uint32_t ii = units[u].instances.front();
     const Instance& inst = *effects_[ii];
     const auto& passes = inst.def->passes;
-    // Passes nothing reads (backwards from the effect's last pass) are culled.
+    // Skipped passes (their skip_when holds) forward their first input.
+    std::vector<bool> skipped(passes.size(), false);
+    for (size_t p = 0; p < passes.size(); ++p)
+      skipped[p] = !passes[p].desc.skipWhen.empty() && inst.conditionsHold(passes[p].desc.skipWhen);
+    auto forwardOf = [&](size_t p) -> int64_t {  // the pass p stands for: itself, or what it forwards
+      while (skipped[p]) {
+        const InputSource& first = passes[p].inputSources.front();
+        if (first.kind != InputSource::Kind::Pass) return -1;  // forwards the effect's input
+        p = first.index;
+      }
+      return int64_t(p);
+    };
+    const int64_t outputPass = forwardOf(passes.size() - 1);
+    if (outputPass < 0) {  // every pass on the way skipped: the effect is the identity here
+      plan.culled.push_back({inst.def->desc.name, "identity: every pass skipped"});
+      if (lastUnit && !program->passes.empty()) {
+        // The previous unit's last pass becomes the chain output.
+        ExecPass& prev = program->passes.back();
+        prev.output.format = outputFormat;
+        valueDesc[prev.value].format = outputFormat;
+        plan.passes.back().output = prev.output;
+      } else if (lastUnit) {
+        program->passthrough = true;
+      }
+      continue;
+    }
+    // Passes nothing reads (backwards from the effect's output pass) are culled.
     std::vector<bool> live(passes.size(), !options_.cull);
-    live.back() = true;
+    live[size_t(outputPass)] = true;
     for (size_t p = passes.size(); p-- > 0;) {
-      if (!live[p]) continue;
+      if (!live[p] || skipped[p]) continue;
       for (const InputSource& s : passes[p].inputSources)
-        if (s.kind == InputSource::Kind::Pass) live[s.index] = true;
+        if (s.kind == InputSource::Kind::Pass) {
+          const int64_t f = forwardOf(s.index);
+          if (f >= 0) live[size_t(f)] = true;
+        }
       if (passes[p].desc.size.kind == SizeRule::Kind::SameAs)
         for (size_t k = 0; k < p; ++k)
-          if (passes[k].desc.name == passes[p].desc.size.sameAs) live[k] = true;
+          if (passes[k].desc.name == passes[p].desc.size.sameAs && forwardOf(k) >= 0) live[size_t(forwardOf(k))] = true;
     }
     const TextureDesc effectInput = currentDesc;
     const ExecInput effectInputRef = current;
-    std::vector<int64_t> passValue(passes.size(), -1);
+    std::vector<ExecInput> passOut(passes.size(), effectInputRef);  // what reading pass p reads
+    std::vector<TextureDesc> passDesc(passes.size(), effectInput);
     for (size_t p = 0; p < passes.size(); ++p) {
       const CompiledPass& cp = passes[p];
+      if (skipped[p]) {
+        const InputSource& first = cp.inputSources.front();
+        if (first.kind == InputSource::Kind::Pass) passOut[p] = passOut[first.index], passDesc[p] = passDesc[first.index];
+        std::string why = "skipped:";
+        for (const auto& c : cp.desc.skipWhen) why += " " + c.param;
+        plan.culled.push_back({inst.def->desc.name + "." + cp.desc.name, why + " at the identity value"});
+        continue;
+      }
       if (!live[p]) {
         plan.culled.push_back({inst.def->desc.name + "." + cp.desc.name, "output unused"});
         continue;
@@ -197,10 +238,9 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       for (size_t k = 0; k < cp.inputSources.size(); ++k) {
         const InputSource& s = cp.inputSources[k];
         ExecInput in;
-        in.filter = cp.desc.inputs[k].filter;
         switch (s.kind) {
-          case InputSource::Kind::EffectInput: in.kind = effectInputRef.kind, in.index = effectInputRef.index; break;
-          case InputSource::Kind::Pass: in.kind = ExecInput::Kind::Value, in.index = uint32_t(passValue[s.index]); break;
+          case InputSource::Kind::EffectInput: in = effectInputRef; break;
+          case InputSource::Kind::Pass: in = passOut[s.index]; break;
           case InputSource::Kind::Resource: in.kind = ExecInput::Kind::Resource, in.index = s.index, in.instance = ii; break;
           case InputSource::Kind::Scene:
             in.kind = ExecInput::Kind::Scene, in.index = s.index;
@@ -211,39 +251,43 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
             plan.inputs.previousFrames = true;
             break;
         }
+        in.filter = cp.desc.inputs[k].filter;
         ep.inputs.push_back(in);
       }
-      const bool last = p + 1 == passes.size();
+      const bool last = int64_t(p) == outputPass;
       TextureDesc out{effectInput.width, effectInput.height, Format::RGBA16F};
+      const TextureDesc first = ep.inputs.empty() ? effectInput : descOf(ep.inputs.front(), inst);
       switch (cp.desc.size.kind) {
         case SizeRule::Kind::Input: break;
-        case SizeRule::Kind::Scale: {
-          const TextureDesc first = descOf(ep.inputs.front(), inst);
+        case SizeRule::Kind::Scale:
           out.width = scaled(first.width, cp.desc.size.scale);
           out.height = scaled(first.height, cp.desc.size.scale);
+          break;
+        case SizeRule::Kind::DivideBy: {
+          const double divisor = inst.numericValue(cp.desc.size.divideBy);
+          out.width = scaled(first.width, 1.0 / divisor);
+          out.height = scaled(first.height, 1.0 / divisor);
           break;
         }
         case SizeRule::Kind::SameAs:
           if (cp.desc.size.sameAs != "input")
             for (size_t k = 0; k < p; ++k)
-              if (passes[k].desc.name == cp.desc.size.sameAs && passValue[k] >= 0) {
-                out.width = valueDesc[size_t(passValue[k])].width;
-                out.height = valueDesc[size_t(passValue[k])].height;
-              }
+              if (passes[k].desc.name == cp.desc.size.sameAs) out.width = passDesc[k].width, out.height = passDesc[k].height;
           break;
         case SizeRule::Kind::Fixed: out.width = cp.desc.size.width, out.height = cp.desc.size.height; break;
       }
       out.format = (last && lastUnit) ? outputFormat : last ? options_.intermediateFormat
                                                             : cp.desc.format.value_or(options_.intermediateFormat);
       ep.output = out;
-      ep.inputSize = ep.inputs.empty() ? out : descOf(ep.inputs.front(), inst);
+      ep.inputSize = first;
       for (size_t i = 0; i < inst.def->desc.params.size(); ++i)
         if (cp.paramSlots[i].offset >= 0) ep.params.push_back({ii, uint32_t(i), cp.paramSlots[i]});
       for (size_t r = 0; r < cp.reservedSlots.size(); ++r)
         if (cp.reservedSlots[r].offset >= 0) ep.reserved.push_back({uint32_t(r), cp.reservedSlots[r]});
       ep.uniforms.assign(cp.reflection.uniformBytes, 0);
       ep.value = uint32_t(valueDesc.size());
-      passValue[p] = ep.value;
+      passOut[p] = {ExecInput::Kind::Value, ep.value, 0, Filter::Nearest};
+      passDesc[p] = out;
       valueDesc.push_back(out);
       PlanPass pp;
       pp.label = inst.def->desc.name + "." + cp.desc.name;
@@ -252,8 +296,16 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       program->passes.push_back(std::move(ep));
       plan.passes.push_back(std::move(pp));
     }
-    current = {ExecInput::Kind::Value, uint32_t(passValue.back()), 0, Filter::Nearest};
-    currentDesc = valueDesc[size_t(passValue.back())];
+    current = passOut[size_t(outputPass)];
+    currentDesc = passDesc[size_t(outputPass)];
+  }
+  if (program->passthrough || program->passes.empty()) {
+    program->passthrough = true;
+    program->passes.clear();
+    plan.passes.clear();
+    plan.outputDesc = input;
+    plan.compilations = compilations_;
+    return program;
   }
 
   // 3. Inputs the renderer must supply.
@@ -313,7 +365,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
   }
   for (const auto& t : plan.targets) plan.targetBytes += t.bytes;
   for (size_t p = 0; p < plan.passes.size(); ++p)
-    plan.passes[p].target = std::max(-1, program->valueTarget[program->passes[p].value]);
+    plan.passes[p].target = program->valueTarget[program->passes[p].value];
   plan.outputDesc = valueDesc[outputValue];
   program->outputIsHistory = persistent[outputValue];
   for (ExecPass& ep : program->passes) ep.bound.assign(ep.inputs.size(), PassInput{});

@@ -153,6 +153,10 @@ class Parser {
       if (!v["same_as"].is_string()) return error(pointer + "/same_as", "same_as names a pass or \"input\"");
       r.kind = SizeRule::Kind::SameAs;
       r.sameAs = v["same_as"].get<std::string>();
+    } else if (v.contains("divide_by")) {
+      if (!v["divide_by"].is_string()) return error(pointer + "/divide_by", "divide_by names a parameter");
+      r.kind = SizeRule::Kind::DivideBy;
+      r.divideBy = v["divide_by"].get<std::string>();
     } else if (v.contains("fixed")) {
       const json& f = v["fixed"];
       if (!f.is_array() || f.size() != 2 || !f[0].is_number_integer() || !f[1].is_number_integer() ||
@@ -162,14 +166,14 @@ class Parser {
       r.width = uint32_t(f[0].get<int64_t>());
       r.height = uint32_t(f[1].get<int64_t>());
     } else {
-      return error(pointer, "unknown size rule (scale, same_as, fixed)");
+      return error(pointer, "unknown size rule (scale, divide_by, same_as, fixed)");
     }
     return r;
   }
 
   Result<PassDescription> pass(const json& v, const std::string& pointer) const {
     if (!v.is_object()) return error(pointer, "a pass must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size"}));
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when"}));
     PassDescription p;
     p.where = locations_.at(path_, pointer);
     auto name = string(v, pointer, "name", true);
@@ -224,6 +228,34 @@ class Parser {
       }
     }
     return p;
+  }
+
+  // {"param": value, ...} over the effect's parameters (enum values by choice name).
+  Result<std::vector<IdentityCondition>> conditions(const json& iw, const std::string& pointer,
+                                                    const EffectDescription& e) const {
+    if (!iw.is_object()) return error(pointer, "a condition maps parameter names to values");
+    std::vector<IdentityCondition> out;
+    for (const auto& [key, value] : iw.items()) {
+      const std::string ip = pointer + "/" + key;
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == key; });
+      if (it == e.params.end()) return error(ip, "the condition names '" + key + "', which is not a parameter");
+      IdentityCondition c;
+      c.param = key;
+      if (it->type == ParamType::Enum) {
+        auto ch = std::find(it->choices.begin(), it->choices.end(), value.is_string() ? value.get<std::string>() : "");
+        if (ch == it->choices.end()) return error(ip, "the condition's value must be one of the choices");
+        c.value[0] = double(ch - it->choices.begin());
+      } else if (it->type == ParamType::Bool) {
+        if (!value.is_boolean()) return error(ip, "the condition's value must be true or false");
+        c.value[0] = value.get<bool>() ? 1 : 0;
+      } else {
+        auto comps = components(value, ip, componentCount(it->type), "the condition's value");
+        if (!comps) return comps.error();
+        c.value = *comps;
+      }
+      out.push_back(c);
+    }
+    return out;
   }
 
   Result<EffectDescription> effect(const json& root) const {
@@ -307,29 +339,35 @@ class Parser {
           return error("/passes/" + std::to_string(i) + "/inputs/" + std::to_string(k),
                        "'" + s + "' names no pass of this effect");
       }
-    if (root.contains("identity_when")) {
-      const json& iw = root["identity_when"];
-      if (!iw.is_object()) return error("/identity_when", "identity_when maps parameter names to values");
-      for (const auto& [key, value] : iw.items()) {
-        const std::string ip = "/identity_when/" + key;
-        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == key; });
-        if (it == e.params.end()) return error(ip, "identity_when names '" + key + "', which is not a parameter");
-        IdentityCondition c;
-        c.param = key;
-        if (it->type == ParamType::Enum) {
-          auto ch = std::find(it->choices.begin(), it->choices.end(), value.is_string() ? value.get<std::string>() : "");
-          if (ch == it->choices.end()) return error(ip, "identity_when value must be one of the choices");
-          c.value[0] = double(ch - it->choices.begin());
-        } else if (it->type == ParamType::Bool) {
-          if (!value.is_boolean()) return error(ip, "identity_when value must be true or false");
-          c.value[0] = value.get<bool>() ? 1 : 0;
-        } else {
-          auto comps = components(value, ip, componentCount(it->type), "identity_when value");
-          if (!comps) return comps.error();
-          c.value = *comps;
-        }
-        e.identityWhen.push_back(c);
+    for (size_t i = 0; i < e.passes.size(); ++i) {
+      const std::string pp = "/passes/" + std::to_string(i);
+      const json& pj = root["passes"][i];
+      PassDescription& pass = e.passes[i];
+      if (pj.contains("skip_when")) {
+        auto c = conditions(pj["skip_when"], pp + "/skip_when", e);
+        if (!c) return c.error();
+        pass.skipWhen = *c;
+        if (pass.inputs.empty()) return error(pp + "/skip_when", "a skipped pass forwards its first input, and it has none");
       }
+      if (pass.size.kind == SizeRule::Kind::DivideBy) {
+        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == pass.size.divideBy; });
+        bool numeric = it != e.params.end() && (it->type == ParamType::Int || it->type == ParamType::Enum);
+        if (numeric && it->type == ParamType::Int && it->min[0] < 1) numeric = false;
+        if (numeric && it->type == ParamType::Enum)
+          for (const auto& ch : it->choices) {
+            char* end = nullptr;
+            const double v = std::strtod(ch.c_str(), &end);
+            if (end == ch.c_str() || *end != 0 || !(v >= 1)) numeric = false;
+          }
+        if (!numeric)
+          return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are numbers >= 1");
+        if (pass.inputs.empty()) return error(pp + "/size", "a divided size is relative to the pass's first input, and it has none");
+      }
+    }
+    if (root.contains("identity_when")) {
+      auto c = conditions(root["identity_when"], "/identity_when", e);
+      if (!c) return c.error();
+      e.identityWhen = *c;
     }
     if (root.contains("per_pixel")) {
       auto f = string(root, "", "per_pixel", true);

@@ -100,6 +100,16 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
     def->passes.push_back(std::move(cp));
     for (auto& d : shaders[p].dependencies) def->dependencies.push_back(std::move(d));
   }
+  // Parameters the plan reads (conditions, divided sizes) are used too.
+  auto markNamed = [&](const std::string& name) {
+    for (size_t i = 0; i < desc.params.size(); ++i)
+      if (desc.params[i].name == name) paramUsed[i] = true;
+  };
+  for (const auto& c : desc.identityWhen) markNamed(c.param);
+  for (const auto& pass : desc.passes) {
+    for (const auto& c : pass.skipWhen) markNamed(c.param);
+    if (pass.size.kind == SizeRule::Kind::DivideBy) markNamed(pass.size.divideBy);
+  }
   for (size_t i = 0; i < desc.params.size(); ++i)
     if (!paramUsed[i])
       return makeError(ErrorCode::BindingError,

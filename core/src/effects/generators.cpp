@@ -1,6 +1,7 @@
 #include "postfx/generators.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -35,7 +36,12 @@ constexpr const char* kGaussianParams[] = {"sigma", "quality", "sampling"};
 // Gaussian tap table (layout in generators.hpp). All arithmetic in double;
 // the table is stored as fp32 (the effect declares its resource rgba32f).
 void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
-  const double sigma = values[size_t(paramIndex(e, "sigma"))][0];
+  // With an optional "downsample" parameter (enum of factors) the blur runs
+  // at 1/factor resolution, so the kernel shrinks by the same factor.
+  const int downsample = paramIndex(e, "downsample");
+  const double factor =
+      downsample < 0 ? 1.0 : std::strtod(e.params[size_t(downsample)].choices[size_t(values[size_t(downsample)][0])].c_str(), nullptr);
+  const double sigma = values[size_t(paramIndex(e, "sigma"))][0] / factor;
   const double k = values[size_t(paramIndex(e, "quality"))][0] == 0 ? 3.0 : 4.0;
   const bool linear = values[size_t(paramIndex(e, "sampling"))][0] != 0;
   const size_t width = rgba.size() / 4;

@@ -1,0 +1,35 @@
+// Resampling passes shared by the effects that work at reduced resolution
+// (gaussian_blur's downsample path; bloom and depth of field next).
+//
+// down: a box filter over the exact partition of the input into the output's
+//       texels: output texel x covers input columns [floor(x·in/out),
+//       floor((x+1)·in/out)) (at least one), likewise rows, so every input
+//       texel is counted exactly once whatever the sizes (ceil rounding of
+//       the output size included).
+// up:   bilinear reconstruction at the output texel's centre (clamp-to-edge),
+//       the input bound linear-filtered in the .pfx.
+cbuffer Params : register(b0) {
+  float2 pfx_input_size;
+  float2 pfx_output_size;
+};
+
+Texture2D source : register(t0);
+SamplerState pfx_sampler : register(s0);
+
+float4 down(float4 position : SV_Position) : SV_Target {
+  const int2 p = int2(position.xy);
+  const int2 inSize = int2(pfx_input_size);
+  const int2 outSize = int2(pfx_output_size);
+  const int2 first = (p * inSize) / outSize;
+  const int2 last = max(first + 1, min(((p + 1) * inSize) / outSize, inSize));
+  float4 sum = float4(0, 0, 0, 0);
+  [loop] for (int y = first.y; y < last.y; ++y) {
+    [loop] for (int x = first.x; x < last.x; ++x) sum += source.Load(int3(x, y, 0));
+  }
+  const int2 n = last - first;
+  return sum / float(n.x * n.y);
+}
+
+float4 up(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
+  return source.SampleLevel(pfx_sampler, uv, 0);
+}

@@ -1,0 +1,621 @@
+// Host integration: postfx used inside an application that owns the graphics
+// objects. Vulkan: the host's instance (with its own validation layer and
+// debug messenger), device, queue and images. GL: the host's context and
+// texture, and the GL state postfx promises to restore.
+#include <GL/glcorearb.h>
+#include <gtest/gtest.h>
+#include <vulkan/vulkan.h>
+
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "postfx/chain.hpp"
+#include "postfx/gl/gl_device.hpp"
+#include "postfx/support/test_images.hpp"
+#include "postfx/vulkan/vulkan_device.hpp"
+#include "support/compare.hpp"
+#include "support/gpu_fixture.hpp"
+
+namespace postfx::testing {
+namespace {
+
+constexpr uint32_t kWidth = 32;
+constexpr uint32_t kHeight = 16;
+const std::vector<std::string> kSteps = {"sepia", "monochrome", "copy"};
+
+// Builds the test chain on `device`; failures fail the test.
+std::unique_ptr<Chain> makeChain(Device& device, const std::vector<std::string>& steps) {
+  auto chain = std::make_unique<Chain>(device, testRegistry());
+  for (const auto& s : steps) {
+    auto h = chain->insert(s);
+    EXPECT_TRUE(h.ok()) << "insert " << s << ": " << (h.ok() ? "" : h.error().describe());
+  }
+  return chain;
+}
+
+// Applies `chain` to `input` and downloads the output (empty on failure).
+Image applyAndRead(Device& device, Chain& chain, TextureHandle input) {
+  auto out = chain.apply({input});
+  if (!out) {
+    ADD_FAILURE() << "apply: " << out.error().describe();
+    return {};
+  }
+  auto desc = device.describe(*out);
+  if (!desc) {
+    ADD_FAILURE() << "describe: " << desc.error().describe();
+    return {};
+  }
+  Image img(desc->width, desc->height, desc->format);
+  if (auto d = device.download(*out, img.bytes); !d) {
+    ADD_FAILURE() << "download: " << d.error().describe();
+    return {};
+  }
+  return img;
+}
+
+void expectIdentical(const Image& actual, const Image& expected, const char* what) {
+  ASSERT_EQ(actual.width, expected.width) << what;
+  ASSERT_EQ(actual.height, expected.height) << what;
+  ASSERT_EQ(actual.format, expected.format) << what;
+  const Difference d = compare(actual, expected);
+  std::cout << "  " << what << ": " << describe(d) << "\n";
+  EXPECT_EQ(d.differingPixels, 0u) << what << ": " << describe(d);
+  EXPECT_TRUE(actual.bytes == expected.bytes) << what;
+}
+
+// ---------------------------------------------------------------- Vulkan host
+
+// What the host's messenger saw (WARNING and ERROR only).
+struct HostMessages {
+  std::vector<std::string> lines;
+};
+
+VKAPI_ATTR VkBool32 VKAPI_CALL recordHostMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                 VkDebugUtilsMessageTypeFlagsEXT,
+                                                 const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+  if (severity >= VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+    static_cast<HostMessages*>(user)->lines.emplace_back(data && data->pMessage ? data->pMessage : "(null)");
+  }
+  return VK_FALSE;
+}
+
+bool hasLayer(const char* name) {
+  uint32_t n = 0;
+  vkEnumerateInstanceLayerProperties(&n, nullptr);
+  std::vector<VkLayerProperties> layers(n);
+  vkEnumerateInstanceLayerProperties(&n, layers.data());
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+uint32_t findMemoryType(VkPhysicalDevice physical, uint32_t typeBits, VkMemoryPropertyFlags wanted) {
+  VkPhysicalDeviceMemoryProperties props;
+  vkGetPhysicalDeviceMemoryProperties(physical, &props);
+  for (uint32_t i = 0; i < props.memoryTypeCount; ++i)
+    if ((typeBits & (1u << i)) && (props.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+  return UINT32_MAX;
+}
+
+// The host application: instance + messenger, device, queue, a command pool
+// for its own one-off work. Destroyed in reverse order.
+class VulkanHost {
+ public:
+  HostMessages messages;
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  VkPhysicalDevice physical = VK_NULL_HANDLE;
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t family = 0;
+  VkCommandPool pool = VK_NULL_HANDLE;
+
+  // Returns an empty string on success, else what failed.
+  std::string create() {
+    const char* layer = "VK_LAYER_KHRONOS_validation";
+    if (!hasLayer(layer)) return "VK_LAYER_KHRONOS_validation is not installed";
+    VkDebugUtilsMessengerCreateInfoEXT mi{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    mi.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    mi.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                     VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    mi.pfnUserCallback = recordHostMessage;
+    mi.pUserData = &messages;
+    const char* ext = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "postfx host integration test";
+    app.apiVersion = VK_API_VERSION_1_1;
+    VkInstanceCreateInfo ii{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    ii.pNext = &mi;  // also covers instance creation and destruction
+    ii.pApplicationInfo = &app;
+    ii.enabledLayerCount = 1;
+    ii.ppEnabledLayerNames = &layer;
+    ii.enabledExtensionCount = 1;
+    ii.ppEnabledExtensionNames = &ext;
+    if (VkResult r = vkCreateInstance(&ii, nullptr, &instance); r != VK_SUCCESS) {
+      instance = VK_NULL_HANDLE;
+      return "vkCreateInstance failed: " + std::to_string(r);
+    }
+    auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!createMessenger || createMessenger(instance, &mi, nullptr, &messenger) != VK_SUCCESS)
+      return "vkCreateDebugUtilsMessengerEXT failed";
+
+    uint32_t n = 0;
+    vkEnumeratePhysicalDevices(instance, &n, nullptr);
+    std::vector<VkPhysicalDevice> physicals(n);
+    vkEnumeratePhysicalDevices(instance, &n, physicals.data());
+    for (VkPhysicalDevice p : physicals) {
+      VkPhysicalDeviceProperties props;
+      vkGetPhysicalDeviceProperties(p, &props);
+      if (props.apiVersion < VK_API_VERSION_1_1) continue;
+      uint32_t qn = 0;
+      vkGetPhysicalDeviceQueueFamilyProperties(p, &qn, nullptr);
+      std::vector<VkQueueFamilyProperties> families(qn);
+      vkGetPhysicalDeviceQueueFamilyProperties(p, &qn, families.data());
+      for (uint32_t i = 0; i < qn; ++i) {
+        if (families[i].queueCount > 0 && (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) {
+          physical = p;
+          family = i;
+          break;
+        }
+      }
+      if (physical) {
+        std::cout << "  host physical device: " << props.deviceName << ", queue family " << family << "\n";
+        break;
+      }
+    }
+    if (!physical) return "no Vulkan 1.1 physical device with a graphics queue";
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo qi{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    qi.queueFamilyIndex = family;
+    qi.queueCount = 1;
+    qi.pQueuePriorities = &priority;
+    VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    di.queueCreateInfoCount = 1;
+    di.pQueueCreateInfos = &qi;
+    if (VkResult r = vkCreateDevice(physical, &di, nullptr, &device); r != VK_SUCCESS) {
+      device = VK_NULL_HANDLE;
+      return "vkCreateDevice failed: " + std::to_string(r);
+    }
+    vkGetDeviceQueue(device, family, 0, &queue);
+    VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    pi.queueFamilyIndex = family;
+    if (vkCreateCommandPool(device, &pi, nullptr, &pool) != VK_SUCCESS) return "vkCreateCommandPool failed";
+    return {};
+  }
+
+  ~VulkanHost() {
+    if (device) {
+      vkDeviceWaitIdle(device);
+      if (pool) vkDestroyCommandPool(device, pool, nullptr);
+      vkDestroyDevice(device, nullptr);
+    }
+    if (messenger) {
+      auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+          vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+      if (destroyMessenger) destroyMessenger(instance, messenger, nullptr);
+    }
+    if (instance) vkDestroyInstance(instance, nullptr);
+  }
+
+  // Records `body` into a one-off command buffer, submits it and waits.
+  template <class Body>
+  bool oneShot(Body&& body) {
+    VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    ca.commandPool = pool;
+    ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    ca.commandBufferCount = 1;
+    VkCommandBuffer cb = VK_NULL_HANDLE;
+    if (vkAllocateCommandBuffers(device, &ca, &cb) != VK_SUCCESS) return false;
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkBeginCommandBuffer(cb, &bi);
+    body(cb);
+    vkEndCommandBuffer(cb);
+    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    si.commandBufferCount = 1;
+    si.pCommandBuffers = &cb;
+    const bool ok = vkQueueSubmit(queue, 1, &si, VK_NULL_HANDLE) == VK_SUCCESS && vkQueueWaitIdle(queue) == VK_SUCCESS;
+    vkFreeCommandBuffers(device, pool, 1, &cb);
+    return ok;
+  }
+};
+
+void barrier(VkCommandBuffer cb, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+             VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.srcAccessMask = srcAccess;
+  b.dstAccessMask = dstAccess;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+  vkCmdPipelineBarrier(cb, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+// A host-owned RGBA8 image with its own memory.
+struct HostImage {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+};
+
+bool createHostImage(VulkanHost& host, uint32_t w, uint32_t h, HostImage& out) {
+  VkImageCreateInfo ic{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  ic.imageType = VK_IMAGE_TYPE_2D;
+  ic.format = VK_FORMAT_R8G8B8A8_UNORM;
+  ic.extent = {w, h, 1};
+  ic.mipLevels = 1;
+  ic.arrayLayers = 1;
+  ic.samples = VK_SAMPLE_COUNT_1_BIT;
+  ic.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ic.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+             VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  ic.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  ic.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  if (vkCreateImage(host.device, &ic, nullptr, &out.image) != VK_SUCCESS) return false;
+  VkMemoryRequirements req;
+  vkGetImageMemoryRequirements(host.device, out.image, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = findMemoryType(host.physical, req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  if (ai.memoryTypeIndex == UINT32_MAX) ai.memoryTypeIndex = findMemoryType(host.physical, req.memoryTypeBits, 0);
+  if (vkAllocateMemory(host.device, &ai, nullptr, &out.memory) != VK_SUCCESS) return false;
+  if (vkBindImageMemory(host.device, out.image, out.memory, 0) != VK_SUCCESS) return false;
+  // UNDEFINED -> SHADER_READ_ONLY_OPTIMAL, the layout postfx expects.
+  return host.oneShot([&](VkCommandBuffer cb) {
+    barrier(cb, out.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 0,
+            VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+  });
+}
+
+void destroyHostImage(VulkanHost& host, HostImage& img) {
+  if (img.image) vkDestroyImage(host.device, img.image, nullptr);
+  if (img.memory) vkFreeMemory(host.device, img.memory, nullptr);
+  img = {};
+}
+
+// The host reads its image back itself (expects SHADER_READ_ONLY_OPTIMAL, as
+// postfx must have left it, and puts it back in that layout).
+bool hostReadback(VulkanHost& host, VkImage image, uint32_t w, uint32_t h, std::vector<uint8_t>& bytes) {
+  const VkDeviceSize size = VkDeviceSize{w} * h * 4;
+  VkBufferCreateInfo bc{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bc.size = size;
+  bc.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  bc.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  if (vkCreateBuffer(host.device, &bc, nullptr, &buffer) != VK_SUCCESS) return false;
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(host.device, buffer, &req);
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  ai.allocationSize = req.size;
+  ai.memoryTypeIndex = findMemoryType(host.physical, req.memoryTypeBits,
+                                      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  bool ok = ai.memoryTypeIndex != UINT32_MAX && vkAllocateMemory(host.device, &ai, nullptr, &memory) == VK_SUCCESS &&
+            vkBindBufferMemory(host.device, buffer, memory, 0) == VK_SUCCESS;
+  if (ok) {
+    ok = host.oneShot([&](VkCommandBuffer cb) {
+      barrier(cb, image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+              VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+              VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+              VK_PIPELINE_STAGE_TRANSFER_BIT);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {w, h, 1};
+      vkCmdCopyImageToBuffer(cb, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+      barrier(cb, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 0,
+              VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+      VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+      bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+      bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+      bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      bb.buffer = buffer;
+      bb.size = VK_WHOLE_SIZE;
+      vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0,
+                           nullptr);
+    });
+  }
+  if (ok) {
+    void* mapped = nullptr;
+    ok = vkMapMemory(host.device, memory, 0, size, 0, &mapped) == VK_SUCCESS;
+    if (ok) {
+      bytes.assign(static_cast<const uint8_t*>(mapped), static_cast<const uint8_t*>(mapped) + size);
+      vkUnmapMemory(host.device, memory);
+    }
+  }
+  vkDestroyBuffer(host.device, buffer, nullptr);
+  if (memory) vkFreeMemory(host.device, memory, nullptr);
+  return ok;
+}
+
+std::string listMessages(const std::vector<std::string>& lines) {
+  std::ostringstream s;
+  s << lines.size() << " host validation message(s):";
+  for (const auto& l : lines) s << "\n  " << l;
+  return s.str();
+}
+
+TEST(HostIntegration, vulkan_hostDeviceAndImportedImages) {
+  VulkanHost host;
+  const std::string hostError = host.create();
+  ASSERT_TRUE(hostError.empty()) << hostError;
+
+  HostImage images[2];
+  for (auto& img : images) ASSERT_TRUE(createHostImage(host, kWidth, kHeight, img)) << "host image";
+
+  const Image input = encode(support::photoLike(kWidth, kHeight), Format::RGBA8_UNORM);
+  Image viaImport, viaOwn, viaSecondImport;
+  {
+    auto created = vulkan::createDevice({host.instance, host.physical, host.device, host.queue, host.family});
+    ASSERT_TRUE(created.ok()) << created.error().describe();
+    vulkan::VulkanDevice& device = **created;
+
+    auto a = device.importImage({images[0].image, VK_FORMAT_R8G8B8A8_UNORM, kWidth, kHeight});
+    ASSERT_TRUE(a.ok()) << a.error().describe();
+    auto b = device.importImage({images[1].image, VK_FORMAT_R8G8B8A8_UNORM, kWidth, kHeight});
+    ASSERT_TRUE(b.ok()) << b.error().describe();
+    auto desc = device.describe(*a);
+    ASSERT_TRUE(desc.ok()) << desc.error().describe();
+    EXPECT_EQ(desc->width, kWidth);
+    EXPECT_EQ(desc->height, kHeight);
+    EXPECT_EQ(desc->format, Format::RGBA8_UNORM);
+
+    // The imported image as a chain input, uploaded through postfx.
+    ASSERT_TRUE(device.upload(*a, input.bytes).ok());
+    {
+      auto chain = makeChain(device, kSteps);
+      viaImport = applyAndRead(device, *chain, *a);
+    }
+    // The same chain on a texture postfx created itself.
+    {
+      auto own = device.createTexture({kWidth, kHeight, Format::RGBA8_UNORM});
+      ASSERT_TRUE(own.ok()) << own.error().describe();
+      ASSERT_TRUE(device.upload(*own, input.bytes).ok());
+      auto chain = makeChain(device, kSteps);
+      viaOwn = applyAndRead(device, *chain, *own);
+      device.destroyTexture(*own);
+    }
+    ASSERT_FALSE(viaImport.bytes.empty());
+    expectIdentical(viaImport, viaOwn, "imported input vs postfx texture");
+    EXPECT_FALSE(viaImport.bytes == input.bytes) << "the chain changed nothing";
+
+    // The second imported image: holds the first result, read by a chain.
+    ASSERT_TRUE(device.upload(*b, viaImport.bytes).ok());
+    {
+      auto chain = makeChain(device, {"copy"});
+      viaSecondImport = applyAndRead(device, *chain, *b);
+    }
+    expectIdentical(viaSecondImport, viaImport, "copy of second imported image");
+    // The imported input was only read: still the uploaded bytes.
+    Image stillInput(kWidth, kHeight, Format::RGBA8_UNORM);
+    ASSERT_TRUE(device.download(*a, stillInput.bytes).ok());
+    EXPECT_TRUE(stillInput.bytes == input.bytes) << "imported input modified";
+
+    device.destroyTexture(*a);
+    device.destroyTexture(*b);
+    {
+      auto stale = device.describe(*a);
+      ASSERT_FALSE(stale.ok()) << "destroyed handle still described";
+      EXPECT_EQ(stale.error().code, ErrorCode::InvalidHandle);
+    }
+    EXPECT_TRUE(device.debugMessages().empty()) << "host mode records only forwarded messages";
+  }  // the postfx device goes first
+
+  // The images outlived postfx, in SHADER_READ_ONLY_OPTIMAL with their
+  // contents: the host reads them back itself (the layer checks the layout).
+  std::vector<uint8_t> bytes;
+  ASSERT_TRUE(hostReadback(host, images[0].image, kWidth, kHeight, bytes));
+  EXPECT_TRUE(bytes == input.bytes) << "host readback of image 0";
+  ASSERT_TRUE(hostReadback(host, images[1].image, kWidth, kHeight, bytes));
+  EXPECT_TRUE(bytes == viaImport.bytes) << "host readback of image 1";
+
+  for (auto& img : images) destroyHostImage(host, img);
+  EXPECT_TRUE(host.messages.lines.empty()) << listMessages(host.messages.lines);
+}
+
+// -------------------------------------------------------------------- GL host
+
+// The few GL entry points the host uses, fetched like a host's loader would.
+struct HostGl {
+  PFNGLGENTEXTURESPROC GenTextures = nullptr;
+  PFNGLDELETETEXTURESPROC DeleteTextures = nullptr;
+  PFNGLBINDTEXTUREPROC BindTexture = nullptr;
+  PFNGLISTEXTUREPROC IsTexture = nullptr;
+  PFNGLTEXSTORAGE2DPROC TexStorage2D = nullptr;
+  PFNGLTEXSUBIMAGE2DPROC TexSubImage2D = nullptr;
+  PFNGLTEXPARAMETERIPROC TexParameteri = nullptr;
+  PFNGLPIXELSTOREIPROC PixelStorei = nullptr;
+  PFNGLGETINTEGERVPROC GetIntegerv = nullptr;
+  PFNGLGETINTEGERI_VPROC GetIntegeri_v = nullptr;
+  PFNGLISENABLEDPROC IsEnabled = nullptr;
+  PFNGLENABLEPROC Enable = nullptr;
+  PFNGLDISABLEPROC Disable = nullptr;
+  PFNGLVIEWPORTPROC Viewport = nullptr;
+  PFNGLACTIVETEXTUREPROC ActiveTexture = nullptr;
+  PFNGLUSEPROGRAMPROC UseProgram = nullptr;
+  PFNGLGETERRORPROC GetError = nullptr;
+  PFNGLFINISHPROC Finish = nullptr;
+
+  // Empty on success, else the first missing name.
+  std::string load(gl::GetProcAddress get) {
+    std::string missing;
+    auto fetch = [&](auto& fn, const char* name) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(get(name));
+      if (!fn && missing.empty()) missing = name;
+    };
+    fetch(GenTextures, "glGenTextures");
+    fetch(DeleteTextures, "glDeleteTextures");
+    fetch(BindTexture, "glBindTexture");
+    fetch(IsTexture, "glIsTexture");
+    fetch(TexStorage2D, "glTexStorage2D");
+    fetch(TexSubImage2D, "glTexSubImage2D");
+    fetch(TexParameteri, "glTexParameteri");
+    fetch(PixelStorei, "glPixelStorei");
+    fetch(GetIntegerv, "glGetIntegerv");
+    fetch(GetIntegeri_v, "glGetIntegeri_v");
+    fetch(IsEnabled, "glIsEnabled");
+    fetch(Enable, "glEnable");
+    fetch(Disable, "glDisable");
+    fetch(Viewport, "glViewport");
+    fetch(ActiveTexture, "glActiveTexture");
+    fetch(UseProgram, "glUseProgram");
+    fetch(GetError, "glGetError");
+    fetch(Finish, "glFinish");
+    return missing;
+  }
+  GLint integer(GLenum what) const {
+    GLint v = -1;
+    GetIntegerv(what, &v);
+    return v;
+  }
+  // The texture bound to GL_TEXTURE_2D on `unit`; leaves GL_TEXTURE0 + `restoreUnit` active.
+  GLint binding2D(GLenum unit, GLenum restoreUnit) const {
+    ActiveTexture(unit);
+    const GLint v = integer(GL_TEXTURE_BINDING_2D);
+    ActiveTexture(restoreUnit);
+    return v;
+  }
+};
+
+TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
+  auto context = gl::OsmesaContext::create();
+  ASSERT_TRUE(context.ok()) << context.error().describe();
+  HostGl glh;
+  const std::string missing = glh.load(gl::OsmesaContext::procAddress());
+  ASSERT_TRUE(missing.empty()) << "missing GL function " << missing;
+
+  const Image input = encode(support::photoLike(kWidth, kHeight), Format::RGBA8_UNORM);
+
+  // The host's textures: the one postfx imports (bound on unit 0, which
+  // postfx never touches) and a marker bound on unit 1, which postfx uses.
+  GLuint names[2] = {0, 0};
+  glh.GenTextures(2, names);
+  const GLuint hostTexture = names[0], marker = names[1];
+  glh.ActiveTexture(GL_TEXTURE0);
+  glh.BindTexture(GL_TEXTURE_2D, hostTexture);
+  glh.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, kWidth, kHeight);
+  glh.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glh.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kWidth, kHeight, GL_RGBA, GL_UNSIGNED_BYTE, input.bytes.data());
+  glh.PixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glh.ActiveTexture(GL_TEXTURE1);
+  glh.BindTexture(GL_TEXTURE_2D, marker);
+  glh.TexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, 4, 4);
+  ASSERT_EQ(glh.GetError(), static_cast<GLenum>(GL_NO_ERROR)) << "host texture setup";
+
+  // The host's state postfx must leave as it found it.
+  glh.Viewport(3, 5, 17, 11);
+  glh.Enable(GL_BLEND);
+  glh.UseProgram(0);
+  glh.ActiveTexture(GL_TEXTURE3);
+  struct Snapshot {
+    GLint viewport[4], activeTexture, program, unit0, unit1, drawFramebuffer, readFramebuffer, unpackAlignment;
+    GLboolean blend, scissor, depth, cull, framebufferSrgb;
+  };
+  auto snapshot = [&] {
+    Snapshot s{};
+    glh.GetIntegerv(GL_VIEWPORT, s.viewport);
+    s.activeTexture = glh.integer(GL_ACTIVE_TEXTURE);
+    s.program = glh.integer(GL_CURRENT_PROGRAM);
+    s.unit0 = glh.binding2D(GL_TEXTURE0, static_cast<GLenum>(s.activeTexture));
+    s.unit1 = glh.binding2D(GL_TEXTURE1, static_cast<GLenum>(s.activeTexture));
+    s.drawFramebuffer = glh.integer(GL_DRAW_FRAMEBUFFER_BINDING);
+    s.readFramebuffer = glh.integer(GL_READ_FRAMEBUFFER_BINDING);
+    s.unpackAlignment = glh.integer(GL_UNPACK_ALIGNMENT);
+    s.blend = glh.IsEnabled(GL_BLEND);
+    s.scissor = glh.IsEnabled(GL_SCISSOR_TEST);
+    s.depth = glh.IsEnabled(GL_DEPTH_TEST);
+    s.cull = glh.IsEnabled(GL_CULL_FACE);
+    s.framebufferSrgb = glh.IsEnabled(GL_FRAMEBUFFER_SRGB);
+    return s;
+  };
+  const Snapshot before = snapshot();
+  ASSERT_EQ(before.viewport[0], 3);
+  ASSERT_EQ(before.viewport[2], 17);
+  ASSERT_EQ(before.activeTexture, GL_TEXTURE3);
+  ASSERT_EQ(before.unit0, static_cast<GLint>(hostTexture));
+  ASSERT_EQ(before.unit1, static_cast<GLint>(marker));
+  ASSERT_TRUE(before.blend);
+  auto expectRestored = [&](const char* after) {
+    const Snapshot now = snapshot();
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(now.viewport[i], before.viewport[i]) << "viewport[" << i << "] " << after;
+    EXPECT_EQ(now.activeTexture, before.activeTexture) << "active texture unit " << after;
+    EXPECT_EQ(now.program, before.program) << "current program " << after;
+    EXPECT_EQ(now.unit0, before.unit0) << "GL_TEXTURE_2D on unit 0 " << after;
+    EXPECT_EQ(now.unit1, before.unit1) << "GL_TEXTURE_2D on unit 1 " << after;
+    EXPECT_EQ(now.drawFramebuffer, before.drawFramebuffer) << "draw framebuffer " << after;
+    EXPECT_EQ(now.readFramebuffer, before.readFramebuffer) << "read framebuffer " << after;
+    EXPECT_EQ(now.unpackAlignment, before.unpackAlignment) << "unpack alignment " << after;
+    EXPECT_EQ(now.blend, before.blend) << "GL_BLEND " << after;
+    EXPECT_EQ(now.scissor, before.scissor) << "GL_SCISSOR_TEST " << after;
+    EXPECT_EQ(now.depth, before.depth) << "GL_DEPTH_TEST " << after;
+    EXPECT_EQ(now.cull, before.cull) << "GL_CULL_FACE " << after;
+    EXPECT_EQ(now.framebufferSrgb, before.framebufferSrgb) << "GL_FRAMEBUFFER_SRGB " << after;
+  };
+
+  Image viaImport, viaOwn;
+  {
+    gl::DeviceOptions options;
+    options.getProcAddress = gl::OsmesaContext::procAddress();
+    options.shaderPath = gl::ShaderPath::Spirv;
+    options.captureDebugOutput = true;
+    auto created = gl::createDevice(options);
+    ASSERT_TRUE(created.ok()) << created.error().describe();
+    gl::GlDevice& device = **created;
+    expectRestored("after createDevice");
+
+    auto imported = device.importTexture(hostTexture, {kWidth, kHeight, Format::RGBA8_UNORM});
+    ASSERT_TRUE(imported.ok()) << imported.error().describe();
+    {
+      auto chain = makeChain(device, {"sepia"});
+      auto out = chain->apply({*imported});
+      ASSERT_TRUE(out.ok()) << out.error().describe();
+      expectRestored("after apply");
+      viaImport = Image(kWidth, kHeight, Format::RGBA8_UNORM);
+      ASSERT_TRUE(device.download(*out, viaImport.bytes).ok());
+      expectRestored("after download");
+    }
+    {
+      auto own = device.createTexture({kWidth, kHeight, Format::RGBA8_UNORM});
+      ASSERT_TRUE(own.ok()) << own.error().describe();
+      ASSERT_TRUE(device.upload(*own, input.bytes).ok());
+      expectRestored("after upload");
+      auto chain = makeChain(device, {"sepia"});
+      viaOwn = applyAndRead(device, *chain, *own);
+      device.destroyTexture(*own);
+    }
+    expectIdentical(viaImport, viaOwn, "imported GL texture vs postfx texture");
+    EXPECT_FALSE(viaImport.bytes == input.bytes) << "sepia changed nothing";
+
+    // The imported texture was only read: postfx sees the host's bytes.
+    Image stillInput(kWidth, kHeight, Format::RGBA8_UNORM);
+    ASSERT_TRUE(device.download(*imported, stillInput.bytes).ok());
+    EXPECT_TRUE(stillInput.bytes == input.bytes) << "imported texture modified";
+
+    device.destroyTexture(*imported);
+    glh.Finish();
+    EXPECT_TRUE(glh.IsTexture(hostTexture)) << "destroyTexture deleted the host's texture";
+    {
+      auto stale = device.describe(*imported);
+      ASSERT_FALSE(stale.ok()) << "destroyed handle still described";
+      EXPECT_EQ(stale.error().code, ErrorCode::InvalidHandle);
+    }
+    expectRestored("after destroyTexture");
+    for (const auto& m : device.debugMessages()) ADD_FAILURE() << "GL debug message: " << m;
+  }  // the postfx device goes first
+  expectRestored("after the device is destroyed");
+  EXPECT_TRUE(glh.IsTexture(hostTexture)) << "the host's texture outlived the device";
+  glh.DeleteTextures(2, names);
+  EXPECT_EQ(glh.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+}  // namespace
+}  // namespace postfx::testing
