@@ -15,22 +15,20 @@ file(MAKE_DIRECTORY ${gen})
 set(include_dir ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set(generated_sources)
 
-add_custom_command(
-  OUTPUT ${gen}/fullscreen_vs.cpp
-  COMMAND postfx-shaderc vertex ${CMAKE_CURRENT_SOURCE_DIR}/common/fullscreen_vs.hlsl
-          fullscreenVertexShader ${gen}/fullscreen_vs.cpp ${gen}/fullscreen_vs.cpp.d ${include_dir}
-  DEPENDS postfx-shaderc ${CMAKE_CURRENT_SOURCE_DIR}/common/fullscreen_vs.hlsl
-  DEPFILE ${gen}/fullscreen_vs.cpp.d
-  COMMENT "postfx-shaderc: full-screen vertex shader")
-list(APPEND generated_sources ${gen}/fullscreen_vs.cpp)
-add_custom_command(
-  OUTPUT ${gen}/position_only_vs.cpp
-  COMMAND postfx-shaderc vertex ${CMAKE_CURRENT_SOURCE_DIR}/common/position_only_vs.hlsl
-          positionOnlyVertexShader ${gen}/position_only_vs.cpp ${gen}/position_only_vs.cpp.d ${include_dir}
-  DEPENDS postfx-shaderc ${CMAKE_CURRENT_SOURCE_DIR}/common/position_only_vs.hlsl
-  DEPFILE ${gen}/position_only_vs.cpp.d
-  COMMENT "postfx-shaderc: position-only vertex shader")
-list(APPEND generated_sources ${gen}/position_only_vs.cpp)
+# The two full-screen vertex shaders: name of the .hlsl in common/ → C++ symbol.
+foreach(pair fullscreen_vs:fullscreenVertexShader position_only_vs:positionOnlyVertexShader)
+  string(REPLACE ":" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 symbol)
+  add_custom_command(
+    OUTPUT ${gen}/${name}.cpp
+    COMMAND postfx-shaderc vertex ${CMAKE_CURRENT_SOURCE_DIR}/common/${name}.hlsl
+            ${symbol} ${gen}/${name}.cpp ${gen}/${name}.cpp.d ${include_dir}
+    DEPENDS postfx-shaderc ${CMAKE_CURRENT_SOURCE_DIR}/common/${name}.hlsl
+    DEPFILE ${gen}/${name}.cpp.d
+    COMMENT "postfx-shaderc: vertex shader ${name}")
+  list(APPEND generated_sources ${gen}/${name}.cpp)
+endforeach()
 
 set(catalogue_decls "")
 set(catalogue_list "")

@@ -203,32 +203,7 @@ TEST_P(TonemapTest, ExtremeExposureAndWhitePointStayFinite) {
 
 // Uploads, applies a chain with `options`, downloads.
 Image apply(Device& device, const Image& input, const std::vector<EffectStep>& steps, ChainOptions options) {
-  Chain chain(device, testRegistry(), options);
-  for (const auto& step : steps)
-    if (auto h = chain.insert(step.name, step.params); !h) {
-      ADD_FAILURE() << h.error().describe();
-      return {};
-    }
-  auto tex = device.createTexture({input.width, input.height, input.format});
-  if (!tex) {
-    ADD_FAILURE() << tex.error().describe();
-    return {};
-  }
-  Image out;
-  if (auto up = device.upload(*tex, input.bytes); !up) {
-    ADD_FAILURE() << up.error().describe();
-  } else if (auto r = chain.apply({*tex}); !r) {
-    ADD_FAILURE() << r.error().describe();
-  } else {
-    auto desc = device.describe(*r);
-    out = Image(desc->width, desc->height, desc->format);
-    if (auto down = device.download(*r, out.bytes); !down) {
-      ADD_FAILURE() << down.error().describe();
-      out = {};
-    }
-  }
-  device.destroyTexture(*tex);
-  return out;
+  return runChainWith(device, testRegistry(), input, steps, options);
 }
 
 TEST_P(TonemapTest, FusesWithMonochromeAndSepia) {

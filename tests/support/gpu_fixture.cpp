@@ -32,6 +32,11 @@ Image runChain(Device& device, Registry& registry, const Image& input, const std
                std::optional<Format> outputFormat) {
   ChainOptions options;
   options.outputFormat = outputFormat;
+  return runChainWith(device, registry, input, steps, options);
+}
+
+Image runChainWith(Device& device, Registry& registry, const Image& input, const std::vector<EffectStep>& steps,
+                   const ChainOptions& options) {
   Chain chain(device, registry, options);
   for (const auto& step : steps) {
     auto h = chain.insert(step.name, step.params);

@@ -38,6 +38,9 @@ struct EffectStep {
 // Any error fails the test and returns an empty image.
 Image runChain(Device& device, Registry& registry, const Image& input, const std::vector<EffectStep>& steps,
                std::optional<Format> outputFormat = std::nullopt);
+// The same with every chain option given.
+Image runChainWith(Device& device, Registry& registry, const Image& input, const std::vector<EffectStep>& steps,
+                   const ChainOptions& options);
 
 // Upload then download, no pass.
 Image roundTrip(Device& device, const Image& input);
