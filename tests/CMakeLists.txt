@@ -34,7 +34,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_effects.cpp
     reference/reference_blur.cpp
     reference/reference_tonemap.cpp
-    reference/reference_auto_exposure.cpp)
+    reference/reference_auto_exposure.cpp
+    reference/reference_bloom.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -56,6 +57,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/auto_exposure_test.cpp
     gpu/edges_test.cpp
     gpu/host_integration_test.cpp
+    gpu/bloom_test.cpp
     reference/reference_edges.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
@@ -68,10 +70,10 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     # Mesa's on-disk shader cache would hide compile warnings on warm runs;
     # the debug-message guards must see every compile.
     gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "${backend}." TEST_FILTER "*${backend}*"
-      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;${backend}" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+      DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${backend}" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
   endforeach()
   gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "*CrossBackend*"
-    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "gpu;cross" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+    DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cross" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
 # --- The command-line tool, run as a process --------------------------------
@@ -95,5 +97,5 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   target_compile_definitions(postfx_steady_state_tests PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   postfx_warnings(postfx_steady_state_tests)
-  gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "gpu;steady")
+  gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "steady")
 endif()

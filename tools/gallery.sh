@@ -19,6 +19,7 @@ cases=(
   "sobel|--effect sobel"
   "tonemap_aces_plus1ev|--effect tonemap:exposure=1"
   "sepia_monochrome_fused|--effect sepia --effect monochrome"
+  "auto_exposure_tonemap|--effect auto_exposure --effect tonemap"
 )
 {
   echo "# Gallery"

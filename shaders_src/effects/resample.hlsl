@@ -22,12 +22,13 @@ float4 down(float4 position : SV_Position) : SV_Target {
   const int2 outSize = int2(pfx_output_size);
   const int2 first = (p * inSize) / outSize;
   const int2 last = max(first + 1, min(((p + 1) * inSize) / outSize, inSize));
-  float4 sum = float4(0, 0, 0, 0);
-  [loop] for (int y = first.y; y < last.y; ++y) {
-    [loop] for (int x = first.x; x < last.x; ++x) sum += source.Load(int3(x, y, 0));
-  }
+  // One flat loop: nested loops make the GLSL SPIRV-Cross writes carry a
+  // variable Mesa's GL compiler reports as "used uninitialized".
   const int2 n = last - first;
-  return sum / float(n.x * n.y);
+  const int count = n.x * n.y;
+  float4 sum = float4(0, 0, 0, 0);
+  [loop] for (int i = 0; i < count; ++i) sum += source.Load(int3(first.x + i % n.x, first.y + i / n.x, 0));
+  return sum / float(count);
 }
 
 float4 up(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {

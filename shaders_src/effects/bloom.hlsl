@@ -1,0 +1,94 @@
+// Bloom (EFFECTS.md §5, thesis 2.5), HDR linear light in and out. Passes (the
+// .pfx): bright (1/2) -> down2 (1/4) -> down3 (1/8) -> horizontal, vertical
+// (gaussian_blur.hlsl's entries and "gaussian_taps" table, at 1/8) -> combine.
+// Sizes round up (ceil), so every level is at least 1x1.
+//
+// Sanitising (both entries, per channel, before anything else):
+//   NaN -> 0; -Inf and negatives -> 0; +Inf and values above 65504 -> 65504.
+// So a NaN pixel is black to the bloom (it adds no light anywhere) and comes
+// out of `combine` as 0 plus the bloom of its neighbours: the NaN goes nowhere,
+// not even to its own pixel. A +Inf pixel is a 65504 pixel (a firefly, tamed
+// by the Karis weights below), and alpha is sanitised the same way.
+//
+// bright: output texel p averages the exact partition block of the input that
+//   resample.hlsl's `down` uses (at scale 0.5: 1 or 2 columns/rows, so the 2x2
+//   candidates are fetched with a 0/1 mask, no loop). Per texel c (sanitised),
+//   L = Rec.709 luminance, soft knee
+//     curve  = clamp(L - threshold + knee, 0, 2 knee)^2 / (4 knee + 1e-5)
+//     weight = max(curve, L - threshold) / max(L, 1e-5),   b = c.rgb * weight
+//   and the block's Karis average sum(k_i b_i) / sum(k_i), k_i = 1 / (1 + L_i):
+//   a single texel contributes at most b/(1+L) <= c/(1+L), so one firefly of
+//   any value adds at most ~1/3 (grey, against three black neighbours) to its
+//   half-resolution texel. Alpha of the bright levels is 0.
+// down2, down3: resample.hlsl's `down` (the shared box downsample).
+// combine: out.rgb = min(c.rgb + intensity * bilinear(vertical, uv), 65504),
+//   c the sanitised input; out.a = c.a. Always finite.
+// Written-out sums and pfx_dot3 (never dot()) keep GL and Vulkan identical.
+#include "postfx/color.hlsli"
+
+cbuffer Params : register(b0) {
+  float2 pfx_input_size;
+  float2 pfx_output_size;
+  float threshold;
+  float knee;
+  float intensity;
+};
+
+Texture2D source : register(t0);
+Texture2D bloomLevel : register(t1);
+SamplerState source_sampler : register(s0);
+SamplerState bloomLevel_sampler : register(s1);
+
+float4 pfx_bloom_sanitise(float4 c) {
+  // isnan before min/max: GLSL.std.450 FMin/FMax leave NaN operands undefined.
+  float4 x = float4(isnan(c.r) ? 0.0 : c.r, isnan(c.g) ? 0.0 : c.g, isnan(c.b) ? 0.0 : c.b, isnan(c.a) ? 0.0 : c.a);
+  return min(max(x, 0.0), 65504.0);
+}
+// The same on rgb only (taking .rgb of the float4 version left an OpUndef alpha
+// that Mesa's GL reports as "used uninitialized").
+float3 pfx_bloom_sanitise3(float3 c) {
+  float3 x = float3(isnan(c.r) ? 0.0 : c.r, isnan(c.g) ? 0.0 : c.g, isnan(c.b) ? 0.0 : c.b);
+  return min(max(x, 0.0), 65504.0);
+}
+
+// Texel q of the block [first, last) (q >= first; q outside: weight 0, the
+// fetch clamped into the texture). No loops, no inout: spirv-cross's GLSL for
+// either made Mesa warn "used uninitialized".
+float blockMask(int2 q, int2 last) { return (q.x < last.x && q.y < last.y) ? 1.0 : 0.0; }
+float4 fetch(int2 q) { return source.Load(int3(min(q, int2(pfx_input_size) - 1), 0)); }
+
+// (b * k, k) of texel q: b its bright-pass colour, k its Karis weight (0 outside).
+float4 brightTap(int2 q, int2 last) {
+  const float3 c = pfx_bloom_sanitise3(fetch(q).rgb);
+  const float l = pfx_dot3(PFX_REC709, c);
+  const float kc = min(max(l - threshold + knee, 0.0), 2.0 * knee);
+  precise float curve = kc * kc / (4.0 * knee + 1e-5);
+  precise float w = max(curve, l - threshold) / max(l, 1e-5);
+  precise float karis = blockMask(q, last) / (1.0 + l);
+  return float4((c * w) * karis, karis);
+}
+
+// The exact partition of resample.hlsl's `down`; at scale 0.5 a block is 1 or
+// 2 texels per axis.
+void blockOf(float2 position, out int2 first, out int2 last) {
+  const int2 p = int2(position);
+  const int2 inSize = int2(pfx_input_size);
+  const int2 outSize = int2(pfx_output_size);
+  first = (p * inSize) / outSize;
+  last = max(first + 1, min(((p + 1) * inSize) / outSize, inSize));
+}
+
+float4 bright(float4 position : SV_Position) : SV_Target {
+  int2 first, last;
+  blockOf(position.xy, first, last);
+  precise float4 s = brightTap(first, last) + brightTap(first + int2(1, 0), last) +
+                     brightTap(first + int2(0, 1), last) + brightTap(first + int2(1, 1), last);
+  return float4(s.rgb / s.a, 0.0);
+}
+
+float4 combine(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
+  const float4 c = pfx_bloom_sanitise(source.Load(int3(int2(position.xy), 0)));
+  const float3 glow = bloomLevel.SampleLevel(bloomLevel_sampler, uv, 0).rgb;
+  precise float3 added = c.rgb + intensity * glow;
+  return float4(min(added, 65504.0), c.a);
+}
