@@ -26,6 +26,7 @@
 #include <cmath>
 #include <tuple>
 
+#include "gpu/effect_cases.hpp"
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_effects.hpp"
 #include "support/compare.hpp"
@@ -54,15 +55,6 @@ std::vector<BlurCase> casesFor(const std::string& sampling) {
   return c;
 }
 
-struct Input {
-  std::string id;
-  PixelsD pixels;
-};
-std::vector<Input> inputsFor(Format f) {
-  return {{"gradient", support::gradient(256, 64)},
-          {"noise", support::noise(97, 61, 7)},
-          {"photo", support::photoLike(128, 96, isFloat(f) ? 6.0 : 1.0)}};
-}
 
 double range(const PixelsD& p) {
   auto [lo, hi] = std::minmax_element(p.rgba.begin(), p.rgba.end());
@@ -108,7 +100,7 @@ TEST_P(GaussianBlur, MatchesReference) {
   for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
     double worst = 0;
     for (const BlurCase& c : casesFor(sampling()))
-      for (const Input& in : inputsFor(f)) {
+      for (const InputImage& in : standardImages(f)) {
         const Difference d = check(backend(), c, in.pixels, f, in.id);
         worst = std::max(worst, f == Format::RGBA8_UNORM ? d.maxLsb : d.maxAbs);
       }
@@ -123,7 +115,7 @@ TEST_P(GaussianBlur, SubtexelErrorOnRgba8Input) {
   DebugMessageGuard guard(backend());
   double worst = 0;
   for (const BlurCase& c : casesFor(sampling()))
-    for (const Input& in : inputsFor(Format::RGBA8_UNORM)) {
+    for (const InputImage& in : standardImages(Format::RGBA8_UNORM)) {
       const Image img = encode(in.pixels, Format::RGBA8_UNORM);
       const Image gpu = runChain(backend().device(), testRegistry(), img, {c.step()}, Format::RGBA32F);
       ASSERT_FALSE(gpu.bytes.empty());
@@ -192,7 +184,7 @@ TEST_P(CrossBackendBlur, GlMatchesVulkanRgba8) {
     TestBackend& other = sharedBackend(gl);
     DebugMessageGuard glGuard(other);
     for (const BlurCase& c : casesFor(GetParam()))
-      for (const Input& input : inputsFor(Format::RGBA8_UNORM)) {
+      for (const InputImage& input : standardImages(Format::RGBA8_UNORM)) {
         const Image in = encode(input.pixels, Format::RGBA8_UNORM);
         const Image a = runChain(vk.device(), testRegistry(), in, {c.step()});
         const Image b = runChain(other.device(), testRegistry(), in, {c.step()});

@@ -37,6 +37,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "gpu/effect_cases.hpp"
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_edges.hpp"
 #include "support/compare.hpp"
@@ -50,15 +51,6 @@ const double kEps = std::ldexp(1.0, -24);
 // (DirectionAngleError prints it); the allowance has ~6x headroom.
 constexpr double kAtan2Error = 1e-4;
 
-struct Input {
-  std::string id;
-  PixelsD pixels;
-};
-std::vector<Input> inputsFor(Format f) {
-  return {{"gradient", support::gradient(256, 64)},
-          {"noise", support::noise(97, 61, 7)},
-          {"photo", support::photoLike(128, 96, isFloat(f) ? 6.0 : 1.0)}};
-}
 
 std::vector<Format> formats() { return {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}; }
 
@@ -190,7 +182,7 @@ TEST_P(EdgesColorDifference, MatchesReference) {
   for (Format f : formats()) {
     Measured worst;
     for (double gain : {1.0, 0.2, 3.5})
-      for (const Input& in : inputsFor(f)) worst.merge(checkColorDifference(backend(), in.pixels, f, gain, in.id));
+      for (const InputImage& in : standardImages(f)) worst.merge(checkColorDifference(backend(), in.pixels, f, gain, in.id));
     std::cout << "  worst color_difference " << toString(f) << ": " << worst.describe() << "\n";
   }
 }
@@ -319,7 +311,7 @@ TEST_P(Sobel, MatchesReference) {
   for (const SobelCase& c : sobelCases())
     for (Format f : sobelFormats(c)) {
       Measured worst;
-      for (const Input& in : inputsFor(f)) worst.merge(checkSobel(backend(), c, in.pixels, f, in.id));
+      for (const InputImage& in : standardImages(f)) worst.merge(checkSobel(backend(), c, in.pixels, f, in.id));
       std::cout << "  worst sobel " << c.id() << " " << toString(f) << ": " << worst.describe() << "\n";
     }
 }
@@ -329,7 +321,7 @@ TEST_P(Sobel, MatchesReference) {
 TEST_P(Sobel, DirectionAngleError) {
   DebugMessageGuard guard(backend());
   double worst = 0;
-  for (const Input& in : inputsFor(Format::RGBA32F)) {
+  for (const InputImage& in : standardImages(Format::RGBA32F)) {
     const Image img = encode(in.pixels, Format::RGBA32F);
     const Image gpu = runChain(backend().device(), testRegistry(), img, {{"sobel", {{"output", std::string("direction")}}}});
     ASSERT_FALSE(gpu.bytes.empty());
@@ -499,9 +491,9 @@ TEST_P(CrossBackendEdges, GlMatchesVulkanRgba8) {
     TestBackend& other = sharedBackend(gl);
     DebugMessageGuard glGuard(other);
     for (const EffectStep& step : crossSteps(GetParam())) {
-      std::vector<Input> inputs = inputsFor(Format::RGBA8_UNORM);
+      std::vector<InputImage> inputs = standardImages(Format::RGBA8_UNORM);
       inputs.push_back({"3x517", support::noise(3, 517, 5)});
-      for (const Input& input : inputs) {
+      for (const InputImage& input : inputs) {
         const Image in = encode(input.pixels, Format::RGBA8_UNORM);
         const Image a = runChain(vk.device(), testRegistry(), in, {step});
         const Image b = runChain(other.device(), testRegistry(), in, {step});

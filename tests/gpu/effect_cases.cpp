@@ -57,11 +57,14 @@ const std::vector<EffectCase>& effectCases() {
   return cases;
 }
 
+std::vector<InputImage> standardImages(Format format) {
+  return {{"gradient", support::gradient(256, 64)},
+          {"noise", support::noise(97, 61, 7)},
+          {"photo", support::photoLike(128, 96, isFloat(format) ? 6.0 : 1.0)}};
+}
+
 std::vector<InputImage> inputsFor(Format format) {
-  std::vector<InputImage> in;
-  in.push_back({"gradient", support::gradient(256, 64)});
-  in.push_back({"noise", support::noise(97, 61, 7)});
-  in.push_back({"photo", support::photoLike(128, 96, isFloat(format) ? 6.0 : 1.0)});
+  std::vector<InputImage> in = standardImages(format);
   in.push_back({"odd_1x1", support::noise(1, 1, 3)});
   in.push_back({"odd_3x517", support::gradient(3, 517)});
   if (isFloat(format)) in.push_back({"hdr_ramp", support::hdrRamp(128, 32, 16.0)});

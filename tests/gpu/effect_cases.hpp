@@ -25,5 +25,8 @@ struct InputImage {
   PixelsD pixels;
 };
 std::vector<InputImage> inputsFor(Format format);
+// The three generated images every effect test uses: gradient 256×64,
+// noise 97×61, photo-like 128×96 (HDR highlight 6 for float formats).
+std::vector<InputImage> standardImages(Format format);
 
 }  // namespace postfx::testing
