@@ -85,6 +85,29 @@ TEST(EffectFile, ReservedParameterNamesAreRefused) {
     "passes": [{"name": "p", "shader": "a.hlsl"}]})");
 }
 
+TEST(EffectFile, ConditionsMayListAlternativeValues) {
+  auto r = parseEffectDescription("fx/a.pfx", R"({
+    "name": "a",
+    "parameters": { "levels": { "type": "enum", "choices": ["3", "4", "5"], "default": "3" },
+                    "k": { "type": "float", "default": 0 } },
+    "identity_when": { "k": [0, 2] },
+    "passes": [ { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "skip_when": { "levels": ["3", "4"] } } ]
+  })");
+  ASSERT_TRUE(r.ok()) << r.error().describe();
+  ASSERT_EQ(r->passes[0].skipWhen.size(), 1u);
+  ASSERT_EQ(r->passes[0].skipWhen[0].anyOf.size(), 2u);
+  EXPECT_EQ(r->passes[0].skipWhen[0].anyOf[1][0], 1.0) << "enum alternatives are choice indices";
+  ASSERT_EQ(r->identityWhen[0].anyOf.size(), 2u);
+  EXPECT_EQ(r->identityWhen[0].anyOf[1][0], 2.0);
+  Error e = parseError(R"({"name": "a", "parameters": { "levels": { "type": "enum", "choices": ["3", "4"], "default": "3" } },
+    "passes": [ { "name": "p", "shader": "a.hlsl", "inputs": ["input"],
+    "skip_when": { "levels": ["3", "9"] } } ]})");
+  EXPECT_EQ(e.where.line, 3) << "the bad alternative is located";
+  EXPECT_NE(e.message.find("choices"), std::string::npos);
+  parseError(R"({"name": "a", "parameters": { "k": { "type": "float", "default": 0 } },
+    "identity_when": { "k": [] }, "passes": [ { "name": "p", "shader": "a.hlsl" } ]})");
+}
+
 TEST(Registry, FindsEffectFilesOnTheSearchPath) {
   static const uint32_t vs[1] = {0};
   Registry registry(vs, vs);

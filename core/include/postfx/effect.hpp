@@ -44,11 +44,13 @@ struct PassInputDesc {
   Filter filter = Filter::Nearest;
 };
 
-// The effect is the identity when every listed parameter has the listed
-// value (e.g. blur with sigma 0): the chain's plan culls it.
+// The effect is the identity when every listed parameter has one of its
+// listed values (e.g. blur with sigma 0): the chain's plan culls it. In the
+// file a scalar parameter (float, int, bool, enum) may list alternatives as
+// an array: {"levels": ["3", "4"]} holds when levels is 3 or 4.
 struct IdentityCondition {
   std::string param;
-  ParamComponents value{};
+  std::vector<ParamComponents> anyOf;  // at least one value
 };
 
 // A pass is the identity when every listed parameter has the listed value:

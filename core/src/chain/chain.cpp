@@ -39,8 +39,12 @@ bool Chain::Instance::conditionsHold(const std::vector<IdentityCondition>& condi
     const auto& params = def->desc.params;
     for (size_t i = 0; i < params.size(); ++i) {
       if (params[i].name != c.param) continue;
-      for (int k = 0; k < componentCount(params[i].type); ++k)
-        if (values[i][k] != c.value[k]) return false;
+      const bool any = std::any_of(c.anyOf.begin(), c.anyOf.end(), [&](const ParamComponents& v) {
+        for (int k = 0; k < componentCount(params[i].type); ++k)
+          if (values[i][k] != v[k]) return false;
+        return true;
+      });
+      if (!any) return false;
     }
   }
   return true;

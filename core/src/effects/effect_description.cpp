@@ -230,7 +230,8 @@ class Parser {
     return p;
   }
 
-  // {"param": value, ...} over the effect's parameters (enum values by choice name).
+  // {"param": value, ...} over the effect's parameters (enum values by choice name);
+  // a scalar parameter may list alternatives: {"param": [v1, v2]}.
   Result<std::vector<IdentityCondition>> conditions(const json& iw, const std::string& pointer,
                                                     const EffectDescription& e) const {
     if (!iw.is_object()) return error(pointer, "a condition maps parameter names to values");
@@ -241,17 +242,28 @@ class Parser {
       if (it == e.params.end()) return error(ip, "the condition names '" + key + "', which is not a parameter");
       IdentityCondition c;
       c.param = key;
-      if (it->type == ParamType::Enum) {
-        auto ch = std::find(it->choices.begin(), it->choices.end(), value.is_string() ? value.get<std::string>() : "");
-        if (ch == it->choices.end()) return error(ip, "the condition's value must be one of the choices");
-        c.value[0] = double(ch - it->choices.begin());
-      } else if (it->type == ParamType::Bool) {
-        if (!value.is_boolean()) return error(ip, "the condition's value must be true or false");
-        c.value[0] = value.get<bool>() ? 1 : 0;
-      } else {
-        auto comps = components(value, ip, componentCount(it->type), "the condition's value");
-        if (!comps) return comps.error();
-        c.value = *comps;
+      const bool scalar = componentCount(it->type) == 1;
+      const bool alternatives = scalar && value.is_array();
+      if (alternatives && value.empty()) return error(ip, "a list of alternative values must not be empty");
+      const json single = json::array({value});
+      const json& values = alternatives ? value : single;
+      for (size_t n = 0; n < values.size(); ++n) {
+        const json& one = values[n];
+        const std::string vp = alternatives ? ip + "/" + std::to_string(n) : ip;
+        ParamComponents v{};
+        if (it->type == ParamType::Enum) {
+          auto ch = std::find(it->choices.begin(), it->choices.end(), one.is_string() ? one.get<std::string>() : "");
+          if (ch == it->choices.end()) return error(vp, "the condition's value must be one of the choices");
+          v[0] = double(ch - it->choices.begin());
+        } else if (it->type == ParamType::Bool) {
+          if (!one.is_boolean()) return error(vp, "the condition's value must be true or false");
+          v[0] = one.get<bool>() ? 1 : 0;
+        } else {
+          auto comps = components(one, vp, componentCount(it->type), "the condition's value");
+          if (!comps) return comps.error();
+          v = *comps;
+        }
+        c.anyOf.push_back(v);
       }
       out.push_back(c);
     }
