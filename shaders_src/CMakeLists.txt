@@ -30,6 +30,22 @@ foreach(pair fullscreen_vs:fullscreenVertexShader position_only_vs:positionOnlyV
   list(APPEND generated_sources ${gen}/${name}.cpp)
 endforeach()
 
+# Fragment shaders the chain runs itself: file#entry in common/ → C++ symbol.
+foreach(triple changed_pixels:count:changedPixelsCountShader changed_pixels:sum:changedPixelsSumShader)
+  string(REPLACE ":" ";" triple "${triple}")
+  list(GET triple 0 name)
+  list(GET triple 1 entry)
+  list(GET triple 2 symbol)
+  add_custom_command(
+    OUTPUT ${gen}/${name}_${entry}.cpp
+    COMMAND postfx-shaderc fragment ${CMAKE_CURRENT_SOURCE_DIR}/common/${name}.hlsl\#${entry}
+            ${symbol} ${gen}/${name}_${entry}.cpp ${gen}/${name}_${entry}.cpp.d ${include_dir}
+    DEPENDS postfx-shaderc ${CMAKE_CURRENT_SOURCE_DIR}/common/${name}.hlsl
+    DEPFILE ${gen}/${name}_${entry}.cpp.d
+    COMMENT "postfx-shaderc: chain shader ${name}#${entry}")
+  list(APPEND generated_sources ${gen}/${name}_${entry}.cpp)
+endforeach()
+
 set(catalogue_decls "")
 set(catalogue_list "")
 foreach(effect IN LISTS POSTFX_BUILTIN_EFFECTS)

@@ -50,6 +50,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/cross_backend_test.cpp
     gpu/chain_errors_test.cpp
     gpu/plan_test.cpp
+    gpu/repeat_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp

@@ -6,6 +6,8 @@
 //
 //   postfx-shaderc effect FILE.pfx SYMBOL OUT.cpp DEPFILE INCLUDE_DIR
 //   postfx-shaderc vertex FILE.hlsl SYMBOL OUT.cpp DEPFILE INCLUDE_DIR
+//   postfx-shaderc fragment FILE.hlsl#ENTRY SYMBOL OUT.cpp DEPFILE INCLUDE_DIR
+//     (a fragment shader the chain runs itself, e.g. the change detector)
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -72,11 +74,14 @@ int fail(const Error& e) {
 
 int main(int argc, char** argv) {
   if (argc != 7) {
-    std::cerr << "usage: postfx-shaderc effect|vertex FILE SYMBOL OUT.cpp DEPFILE INCLUDE_DIR\n";
+    std::cerr << "usage: postfx-shaderc effect|vertex|fragment FILE[#ENTRY] SYMBOL OUT.cpp DEPFILE INCLUDE_DIR\n";
     return 2;
   }
   const std::string mode = argv[1], symbol = argv[3];
-  const fs::path input = argv[2], output = argv[4], dep = argv[5], includeDir = argv[6];
+  std::string inputArg = argv[2], entry = "main";
+  if (const auto hash = inputArg.rfind('#'); mode == "fragment" && hash != std::string::npos)
+    entry = inputArg.substr(hash + 1), inputArg.resize(hash);
+  const fs::path input = inputArg, output = argv[4], dep = argv[5], includeDir = argv[6];
   CompileOptions options;
   options.resolveInclude = [includeDir](const std::string& name,
                                         const std::string& from) -> std::optional<IncludedFile> {
@@ -100,6 +105,12 @@ int main(int argc, char** argv) {
     if (!vs) return fail(vs.error());
     deps = vs->dependencies;
     cpp << wordsArray("kWords", vs->spirv)
+        << "std::span<const uint32_t> " << symbol << "() { return kWords; }\n";
+  } else if (mode == "fragment") {
+    auto fs = compileShader({input.string(), *source, ShaderLanguage::Hlsl, ShaderStage::Fragment, entry}, options);
+    if (!fs) return fail(fs.error());
+    deps = fs->dependencies;
+    cpp << wordsArray("kWords", fs->spirv)
         << "std::span<const uint32_t> " << symbol << "() { return kWords; }\n";
   } else if (mode == "effect") {
     auto desc = parseEffectDescription(input.string(), *source);

@@ -108,6 +108,35 @@ TEST(EffectFile, ConditionsMayListAlternativeValues) {
     "identity_when": { "k": [] }, "passes": [ { "name": "p", "shader": "a.hlsl" } ]})");
 }
 
+TEST(EffectFile, RepeatedPassesAreChecked) {
+  const std::string params = R"("parameters": { "n": { "type": "int", "default": 4, "min": 1, "max": 100 },
+                                                 "f": { "type": "float", "default": 1 } },)";
+  auto ok = parseEffectDescription("fx/a.pfx", R"({"name": "a", )" + params + R"(
+    "passes": [ { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "max": "n", "check_every": 2 } },
+                { "name": "q", "shader": "a.hlsl", "inputs": ["p"] } ]})");
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+  EXPECT_TRUE(ok->passes[0].repeat.enabled);
+  EXPECT_EQ(ok->passes[0].repeat.maxParam, "n");
+  EXPECT_EQ(ok->passes[0].repeat.checkEvery, 2u);
+  Error last = parseError(R"({"name": "a", "passes": [
+    { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "max": 3 } } ]})");
+  EXPECT_EQ(last.where.line, 2);
+  EXPECT_NE(last.message.find("last pass"), std::string::npos);
+  Error floatBound = parseError(R"({"name": "a", )" + params + R"( "passes": [
+    { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "max": "f" } },
+    { "name": "q", "shader": "a.hlsl", "inputs": ["p"] } ]})");
+  EXPECT_NE(floatBound.message.find("not an int parameter"), std::string::npos);
+  parseError(R"({"name": "a", "passes": [
+    { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "max": 0 } },
+    { "name": "q", "shader": "a.hlsl", "inputs": ["p"] } ]})");
+  parseError(R"({"name": "a", "passes": [
+    { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "check_every": 1 } },
+    { "name": "q", "shader": "a.hlsl", "inputs": ["p"] } ]})");
+  parseError(R"({"name": "a", "passes": [
+    { "name": "p", "shader": "a.hlsl", "inputs": ["input"], "repeat": { "max": 2 } },
+    { "name": "q", "shader": "a.hlsl", "inputs": ["previous:p"] } ]})");
+}
+
 TEST(Registry, FindsEffectFilesOnTheSearchPath) {
   static const uint32_t vs[1] = {0};
   Registry registry(vs, vs);

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,16 @@ struct ChainOptions {
   // Cull effects whose parameters make them the identity and passes nothing
   // reads (disabled effects are always skipped). Off: for comparisons.
   bool cull = true;
+};
+
+// What a repeated pass (RepeatRule in effect.hpp) did in the last apply().
+struct IterationReport {
+  std::string pass;            // "canny.hysteresis"
+  uint32_t iterations = 0;     // runs this frame
+  uint32_t bound = 0;          // the most it may run
+  uint32_t checkEvery = 0;     // 0: never checked (ran `bound` times)
+  bool converged = false;      // a checked run changed no pixel: the output is the fixed point
+  uint64_t changedLast = 0;    // pixels the last checked run changed (0 when converged)
 };
 
 struct ChainEntry {
@@ -128,6 +139,10 @@ class Chain {
   // fully culled) chain returns inputs.color itself. Submits the work.
   Result<TextureHandle> apply(const FrameInputs& inputs);
 
+  // One report per repeated pass the last apply() ran, in execution order
+  // (empty when the plan has none). Valid until the next apply/insert/remove.
+  std::span<const IterationReport> lastIterations() const;
+
  private:
   struct Instance;
   struct Program;
@@ -143,6 +158,8 @@ class Chain {
   Result<int32_t> fusedProgramFor(const std::vector<uint32_t>& instances);
   Status realise(Program& program);
   TextureHandle targetOf(const Program& program, uint32_t value) const;
+  Status runRepeated(Program& program, size_t pass);
+  Result<uint64_t> countChanged(Program& program, size_t pass, TextureHandle now, TextureHandle before);
   void invalidate();
 
   Device& device_;
@@ -154,6 +171,8 @@ class Chain {
   std::unique_ptr<class TargetPool> pool_;
   TextureHandle output_;
   TextureDesc outputDesc_{};
+  PipelineHandle countChangedPipeline_;   // the change detector (made on first use)
+  PipelineHandle sumBlocksPipeline_;
   uint32_t compilations_ = 0;          // shader compilations caused by this chain (loads, fusion)
   uint32_t nextHandle_ = 1;
 };

@@ -68,6 +68,24 @@ struct SizeRule {
   uint32_t width = 1, height = 1;  // Fixed
 };
 
+// A pass run repeatedly within one frame (e.g. Canny's hysteresis): run 1
+// reads the pass's inputs as declared; run k > 1 reads run k-1's output in
+// place of its first input (the others stay). With check_every = c >= 1 the
+// chain counts, after every c-th run and after the last, the pixels whose
+// value changed in that run (a reduction to 1×1 read back: one GPU→CPU sync
+// per check) and stops at the first run that changed none — the fixed point —
+// or after `max` runs, whichever comes first; Chain::lastIterations() says
+// which. check_every = 0 runs exactly `max` times, no readback. Either number
+// is a literal or the name of an int parameter (changing it replans).
+// A repeated pass is not the effect's last pass and is not read as "previous".
+struct RepeatRule {
+  bool enabled = false;
+  uint32_t max = 1;
+  std::string maxParam;         // non-empty: an int parameter (min >= 1) gives max
+  uint32_t checkEvery = 0;
+  std::string checkEveryParam;  // non-empty: an int parameter (min >= 0) gives check_every
+};
+
 struct PassDescription {
   std::string name;
   std::string shader;   // path relative to the effect file (as written in the file)
@@ -77,6 +95,7 @@ struct PassDescription {
   std::optional<Format> format;  // intermediate passes only; default: the chain's intermediate format
   SizeRule size;                 // default: the effect's input size
   std::vector<SkipCondition> skipWhen;  // all hold: the pass is skipped
+  RepeatRule repeat;             // "repeat": {"max": ..., "check_every": ...}
   SourceLocation where;          // of the pass in the effect file
 };
 

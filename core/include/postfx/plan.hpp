@@ -28,6 +28,14 @@ struct PlanPass {
   TextureDesc output;
   int32_t target = -1;               // index into Plan::targets; -1: the chain's output
                                      // texture; -2: a history kept for "previous" inputs
+  // A repeated pass (RepeatRule): up to maxIterations runs per frame,
+  // ping-ponging between `target` and `pingTarget`; with checkEvery >= 1 the
+  // change detector's levels (detectorTargets, largest first) count the
+  // changed pixels after every checkEvery-th run. 1/0/-1/{} otherwise.
+  uint32_t maxIterations = 1;
+  uint32_t checkEvery = 0;
+  int32_t pingTarget = -1;
+  std::vector<int32_t> detectorTargets;
 };
 
 struct PlanTarget {

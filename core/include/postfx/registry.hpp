@@ -25,6 +25,14 @@ struct BuiltinEffect {
   std::vector<std::string_view> passSource;  // each pass's shader text (for fusion)
 };
 
+// Fragment shaders the chain runs itself rather than an effect: the change
+// detector of repeated passes (shaders_src/common/changed_pixels.hlsl).
+// Empty spans: repeated passes with check_every >= 1 cannot be planned.
+struct ChainShaders {
+  std::span<const uint32_t> countChanged;  // t0, t1 → per 8×8 block, pixels that differ
+  std::span<const uint32_t> sumBlocks;     // t0 → per 8×8 block, sum of .r
+};
+
 struct EffectSummary {
   std::string name;
   std::string description;
@@ -77,6 +85,9 @@ class Registry {
   // Memory hits, disk hits and compilations of this registry's shader cache.
   const ShaderCache::Stats& compileStats() const { return shaders_.stats(); }
 
+  void setChainShaders(ChainShaders shaders) { chainShaders_ = shaders; }
+  const ChainShaders& chainShaders() const { return chainShaders_; }
+
   // The full-screen vertex shader for a pass (see the constructor).
   std::span<const uint32_t> vertexShader(bool writesTexcoord) const {
     return writesTexcoord ? vertexSpirv_ : positionOnlySpirv_;
@@ -89,6 +100,7 @@ class Registry {
 
   std::span<const uint32_t> vertexSpirv_;
   std::span<const uint32_t> positionOnlySpirv_;
+  ChainShaders chainShaders_;
   std::vector<BuiltinEffect> builtins_;
   std::vector<std::filesystem::path> searchPath_;
   // Per resolved effect file (or "<built-in>/name.pfx"): the definition and

@@ -11,6 +11,8 @@ namespace postfx::builtin {
 
 std::span<const uint32_t> fullscreenVertexShader();
 std::span<const uint32_t> positionOnlyVertexShader();
+std::span<const uint32_t> changedPixelsCountShader();  // common/changed_pixels.hlsl#count
+std::span<const uint32_t> changedPixelsSumShader();    // common/changed_pixels.hlsl#sum
 std::vector<BuiltinEffect> catalogue();
 
 }  // namespace postfx::builtin

@@ -9,6 +9,7 @@ namespace postfx {
 Registry Registry::withBuiltins() {
   Registry registry(builtin::fullscreenVertexShader(), builtin::positionOnlyVertexShader());
   for (const BuiltinEffect& effect : builtin::catalogue()) registry.addBuiltin(effect);
+  registry.setChainShaders({builtin::changedPixelsCountShader(), builtin::changedPixelsSumShader()});
   return registry;
 }
 

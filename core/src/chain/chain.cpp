@@ -30,7 +30,9 @@ bool Chain::Instance::planRelevant(size_t param) const {
   };
   if (named(def->desc.identityWhen)) return true;
   for (const auto& p : def->desc.passes)
-    if (named(p.skipWhen) || (p.size.kind == SizeRule::Kind::DivideBy && p.size.divideBy == name)) return true;
+    if (named(p.skipWhen) || (p.size.kind == SizeRule::Kind::DivideBy && p.size.divideBy == name) ||
+        p.repeat.maxParam == name || p.repeat.checkEveryParam == name)
+      return true;
   return false;
 }
 
@@ -59,6 +61,8 @@ Chain::~Chain() {
     for (PipelineHandle& h : f->pipelines)
       if (h) device_.destroyPipeline(h);
   if (output_) device_.destroyTexture(output_);
+  if (countChangedPipeline_) device_.destroyPipeline(countChangedPipeline_);
+  if (sumBlocksPipeline_) device_.destroyPipeline(sumBlocksPipeline_);
 }
 
 void Chain::release(Instance& inst) {

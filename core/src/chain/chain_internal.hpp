@@ -77,6 +77,15 @@ struct ExecPass {
   std::vector<uint8_t> uniforms;  // sized when planned
   std::vector<PassInput> bound;   // sized when planned
   TextureDesc inputSize{};        // the texture at t0, for pfx_input_size
+  // Repeated passes (RepeatRule): resolved bound and check interval, the
+  // second ping-pong target, the detector's levels (indices into targets),
+  // and the report this pass fills each frame (index into Program::reports).
+  uint32_t maxIterations = 1;
+  uint32_t checkEvery = 0;
+  int32_t pingTarget = -1;
+  std::vector<int32_t> detectorTargets;
+  std::vector<TextureDesc> detectorDescs;
+  int32_t report = -1;
 };
 
 struct Chain::Program {
@@ -92,6 +101,11 @@ struct Chain::Program {
   std::vector<HistoryRef> valueHistory;  // per value; meaningful where valueTarget == -2
   std::vector<HistoryRef> histories;     // every history the plan keeps
   std::vector<TextureHandle> targets;     // realised from the pool
+  // Per value: the texture a repeated pass left its result in this frame
+  // (it alternates between two targets); none for other values.
+  std::vector<TextureHandle> repeatedResult;
+  std::vector<IterationReport> reports;   // one per repeated pass, filled by apply()
+  std::array<uint8_t, 16> readback{};     // the detector's 1×1 RGBA32F result
   std::vector<uint8_t> needsScene;        // per SceneBuffer: 1 if read
   bool outputIsHistory = false;           // the chain's output is a feedback effect's history
   bool realised = false;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <tuple>
 
 #include "chain/chain_internal.hpp"
 
@@ -58,8 +59,12 @@ std::string Plan::describe() const {
     const PlanPass& p = passes[i];
     out << "  pass " << i << ": " << p.label << " → " << p.output.width << "x" << p.output.height << " "
         << toString(p.output.format)
-        << (p.target == -1 ? " (output)" : p.target == -2 ? " (history)" : " (target " + std::to_string(p.target) + ")")
-        << "\n";
+        << (p.target == -1 ? " (output)" : p.target == -2 ? " (history)" : " (target " + std::to_string(p.target) + ")");
+    if (p.pingTarget >= 0) {
+      out << ", repeated up to " << p.maxIterations << "x, ping-pong with target " << p.pingTarget;
+      if (p.checkEvery > 0) out << ", until unchanged (checked every " << p.checkEvery << ")";
+    }
+    out << "\n";
   }
   for (const auto& c : culled) out << "  culled: " << c.what << " (" << c.why << ")\n";
   return out.str();
@@ -285,12 +290,36 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       for (size_t r = 0; r < cp.reservedSlots.size(); ++r)
         if (cp.reservedSlots[r].offset >= 0) ep.reserved.push_back({uint32_t(r), cp.reservedSlots[r]});
       ep.uniforms.assign(cp.reflection.uniformBytes, 0);
+      PlanPass pp;
+      pp.label = inst.def->desc.name + "." + cp.desc.name;
+      if (const RepeatRule& rule = cp.desc.repeat; rule.enabled) {
+        if (last)
+          return makeError(ErrorCode::InvalidArgument,
+                           "'" + pp.label + "' is repeated and would be the effect's output (every later pass skipped)",
+                           cp.desc.where);
+        ep.maxIterations = rule.maxParam.empty() ? rule.max : uint32_t(inst.numericValue(rule.maxParam));
+        ep.checkEvery = rule.checkEveryParam.empty() ? rule.checkEvery : uint32_t(inst.numericValue(rule.checkEveryParam));
+        if (ep.checkEvery > 0 && registry_.chainShaders().countChanged.empty())
+          return makeError(ErrorCode::InvalidArgument,
+                           "'" + pp.label + "' repeats until unchanged, but the registry has no change-detector shaders",
+                           cp.desc.where);
+        if (ep.checkEvery > 0) {
+          TextureDesc level{out.width, out.height, Format::RGBA32F};
+          do {
+            level.width = (level.width + 7) / 8;
+            level.height = (level.height + 7) / 8;
+            ep.detectorDescs.push_back(level);
+          } while (level.width > 1 || level.height > 1);
+        }
+        ep.report = int32_t(program->reports.size());
+        program->reports.push_back({pp.label, 0, ep.maxIterations, ep.checkEvery, false, 0});
+        pp.maxIterations = ep.maxIterations;
+        pp.checkEvery = ep.checkEvery;
+      }
       ep.value = uint32_t(valueDesc.size());
       passOut[p] = {ExecInput::Kind::Value, ep.value, 0, Filter::Nearest};
       passDesc[p] = out;
       valueDesc.push_back(out);
-      PlanPass pp;
-      pp.label = inst.def->desc.name + "." + cp.desc.name;
       pp.effects.push_back(inst.handle.id);
       pp.output = out;
       program->passes.push_back(std::move(ep));
@@ -347,22 +376,35 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
     program->valueHistory[ep.value] = {ep.instance, ep.pass, valueDesc[ep.value]};
     program->histories.push_back(program->valueHistory[ep.value]);
   }
-  for (size_t v = 0; v < n; ++v) {
-    if (persistent[v]) continue;
-    plan.unsharedBytes += v == outputValue ? 0 : textureBytes(valueDesc[v]);
-    if (v == outputValue) continue;
+  // A target free before pass `first` (same description), or a new one; it
+  // is then busy until pass `last`.
+  auto allocate = [&](const TextureDesc& desc, uint32_t first, uint32_t last) {
     int32_t chosen = -1;
     for (size_t t = 0; t < plan.targets.size() && chosen < 0; ++t)
-      if (sameDesc(plan.targets[t].desc, valueDesc[v]) && plan.targets[t].lastPass < v) chosen = int32_t(t);
+      if (sameDesc(plan.targets[t].desc, desc) && plan.targets[t].lastPass < first) chosen = int32_t(t);
     if (chosen < 0) {
-      plan.targets.push_back({valueDesc[v], textureBytes(valueDesc[v]), uint32_t(v), lastUse[v], 0});
+      plan.targets.push_back({desc, textureBytes(desc), first, last, 0});
       chosen = int32_t(plan.targets.size() - 1);
     }
     PlanTarget& t = plan.targets[size_t(chosen)];
-    t.lastPass = lastUse[v];
+    t.lastPass = last;
     t.sharedBy += 1;
-    program->valueTarget[v] = chosen;
+    plan.unsharedBytes += textureBytes(desc);
+    return chosen;
+  };
+  for (size_t v = 0; v < n; ++v) {
+    if (persistent[v] || v == outputValue) continue;
+    program->valueTarget[v] = allocate(valueDesc[v], uint32_t(v), lastUse[v]);
+    // A repeated pass also needs its second ping-pong target and the change
+    // detector's levels, all busy during its own pass only.
+    ExecPass& ep = program->passes[v];
+    if (ep.report < 0) continue;
+    ep.pingTarget = allocate(valueDesc[v], uint32_t(v), uint32_t(v));
+    for (const TextureDesc& level : ep.detectorDescs) ep.detectorTargets.push_back(allocate(level, uint32_t(v), uint32_t(v)));
+    plan.passes[v].pingTarget = ep.pingTarget;
+    plan.passes[v].detectorTargets = ep.detectorTargets;
   }
+  program->repeatedResult.assign(n, TextureHandle{});
   for (const auto& t : plan.targets) plan.targetBytes += t.bytes;
   for (size_t p = 0; p < plan.passes.size(); ++p)
     plan.passes[p].target = program->valueTarget[program->passes[p].value];
@@ -444,11 +486,90 @@ Status Chain::realise(Program& program) {
       if (!p) return p.error();
     }
   }
+  const bool detects = std::any_of(program.passes.begin(), program.passes.end(),
+                                   [](const ExecPass& ep) { return ep.checkEvery > 0; });
+  if (detects && !countChangedPipeline_) {
+    const ChainShaders& shaders = registry_.chainShaders();
+    for (auto [spirv, textures, slot, name] :
+         {std::tuple{shaders.countChanged, 2u, &countChangedPipeline_, "changed_pixels.count"},
+          std::tuple{shaders.sumBlocks, 1u, &sumBlocksPipeline_, "changed_pixels.sum"}}) {
+      PipelineDesc desc;
+      desc.vertexSpirv = registry_.vertexShader(false);
+      desc.fragmentSpirv = spirv;
+      desc.fragmentEntry = textures == 2 ? "count" : "sum";
+      desc.textureCount = textures;
+      desc.targetFormat = Format::RGBA32F;
+      desc.debugName = name;
+      auto p = device_.createPipeline(desc);
+      if (!p) return p.error();
+      *slot = *p;
+    }
+  }
   program.realised = true;
   return okStatus();
 }
 
+Result<uint64_t> Chain::countChanged(Program& program, size_t index, TextureHandle now, TextureHandle before) {
+  ExecPass& ep = program.passes[index];
+  PassInput inputs[2] = {{now, Filter::Nearest}, {before, Filter::Nearest}};
+  PassDesc draw;
+  draw.pipeline = countChangedPipeline_;
+  draw.inputs = std::span<const PassInput>(inputs, 2);
+  for (size_t level = 0; level < ep.detectorTargets.size(); ++level) {
+    draw.target = program.targets[size_t(ep.detectorTargets[level])];
+    POSTFX_TRY(device_.draw(draw));
+    inputs[0] = {draw.target, Filter::Nearest};
+    draw.pipeline = sumBlocksPipeline_;
+    draw.inputs = std::span<const PassInput>(inputs, 1);
+  }
+  POSTFX_TRY(device_.download(draw.target, program.readback));
+  float count = 0;
+  std::memcpy(&count, program.readback.data(), sizeof count);
+  return uint64_t(count);
+}
+
+Status Chain::runRepeated(Program& program, size_t index) {
+  ExecPass& ep = program.passes[index];
+  IterationReport& report = program.reports[size_t(ep.report)];
+  const TextureHandle buffers[2] = {program.targets[size_t(program.valueTarget[ep.value])],
+                                    program.targets[size_t(ep.pingTarget)]};
+  const TextureHandle seed = ep.bound[0].texture;
+  PassDesc draw;
+  draw.pipeline = effects_[ep.instance]->pipelines[ep.pass][size_t(ep.output.format)];
+  draw.inputs = ep.bound;
+  draw.uniforms = ep.uniforms;
+  report.iterations = 0;
+  report.converged = false;
+  report.changedLast = 0;
+  // Run k writes buffers[(k - 1) % 2] and reads run k-1's (buffers[k % 2]),
+  // the first run reads the declared input.
+  for (uint32_t k = 1; k <= ep.maxIterations; ++k) {
+    const TextureHandle before = k == 1 ? seed : buffers[k % 2];
+    ep.bound[0].texture = before;
+    draw.target = buffers[(k - 1) % 2];
+    POSTFX_TRY(device_.draw(draw));
+    report.iterations = k;
+    program.repeatedResult[ep.value] = draw.target;
+    if (ep.checkEvery == 0 || (k % ep.checkEvery != 0 && k != ep.maxIterations)) continue;
+    auto changed = countChanged(program, index, draw.target, before);
+    if (!changed) return changed.error();
+    report.changedLast = *changed;
+    if (*changed == 0) {
+      report.converged = true;
+      break;
+    }
+  }
+  ep.bound[0].texture = seed;
+  return okStatus();
+}
+
+std::span<const IterationReport> Chain::lastIterations() const {
+  if (!program_) return {};
+  return program_->reports;
+}
+
 TextureHandle Chain::targetOf(const Program& program, uint32_t value) const {
+  if (program.repeatedResult[value]) return program.repeatedResult[value];
   const int32_t target = program.valueTarget[value];
   if (target == -1) return output_;
   if (target == -2) {
@@ -502,6 +623,10 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
                                   {effects_[ep.instance]->historyValid ? 1.0 : 0.0, 0}};
     for (const ReservedWrite& r : ep.reserved) writeUniform(ep.uniforms, r.slot, reserved[r.reserved]);
     for (const ParamWrite& w : ep.params) writeUniform(ep.uniforms, w.slot, effects_[w.instance]->values[w.param].data());
+    if (ep.report >= 0) {
+      POSTFX_TRY(runRepeated(program, size_t(&ep - program.passes.data())));
+      continue;
+    }
     PassDesc draw;
     draw.pipeline = ep.fused >= 0 ? fused_[size_t(ep.fused)]->pipelines[size_t(ep.output.format)]
                                   : effects_[ep.instance]->pipelines[ep.pass][size_t(ep.output.format)];

@@ -173,7 +173,7 @@ class Parser {
 
   Result<PassDescription> pass(const json& v, const std::string& pointer) const {
     if (!v.is_object()) return error(pointer, "a pass must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when"}));
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when", "repeat"}));
     PassDescription p;
     p.where = locations_.at(path_, pointer);
     auto name = string(v, pointer, "name", true);
@@ -270,6 +270,35 @@ class Parser {
     return out;
   }
 
+  // "repeat": {"max": N | "param", "check_every": N | "param"}; see RepeatRule.
+  Result<RepeatRule> repeatRule(const json& v, const std::string& pointer, const EffectDescription& e) const {
+    if (!v.is_object()) return error(pointer, "'repeat' is {\"max\": ..., \"check_every\": ...}");
+    POSTFX_TRY(onlyKeys(v, pointer, {"max", "check_every"}));
+    if (!v.contains("max")) return error(pointer, "'repeat' needs 'max' (a bound on the runs per frame)");
+    RepeatRule r;
+    r.enabled = true;
+    auto count = [&](const char* key, int64_t lowest, uint32_t& literal, std::string& param) -> Status {
+      const std::string kp = pointer + "/" + key;
+      const json& c = v[key];
+      if (c.is_number_integer()) {
+        if (c.get<int64_t>() < lowest || c.get<int64_t>() > 65536)
+          return error(kp, std::string(key) + " must be an integer in [" + std::to_string(lowest) + ", 65536]");
+        literal = uint32_t(c.get<int64_t>());
+        return okStatus();
+      }
+      if (!c.is_string()) return error(kp, std::string(key) + " is an integer or the name of an int parameter");
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == c.get<std::string>(); });
+      if (it == e.params.end() || it->type != ParamType::Int || it->min[0] < double(lowest) || it->max[0] > 65536)
+        return error(kp, std::string(key) + " names '" + c.get<std::string>() + "', which is not an int parameter in [" +
+                             std::to_string(lowest) + ", 65536]");
+      param = c.get<std::string>();
+      return okStatus();
+    };
+    POSTFX_TRY(count("max", 1, r.max, r.maxParam));
+    if (v.contains("check_every")) POSTFX_TRY(count("check_every", 0, r.checkEvery, r.checkEveryParam));
+    return r;
+  }
+
   Result<EffectDescription> effect(const json& root) const {
     if (!root.is_object()) return error("", "an effect file is a JSON object");
     POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel"}));
@@ -346,8 +375,8 @@ class Parser {
       for (size_t k = 0; k < e.passes[i].inputs.size(); ++k) {
         const std::string& s = e.passes[i].inputs[k].source;
         if (s.rfind("previous:", 0) != 0) continue;
-        const std::string name = s.substr(9);
-        if (std::none_of(e.passes.begin(), e.passes.end(), [&](const PassDescription& p) { return p.name == name; }))
+        const std::string named = s.substr(9);
+        if (std::none_of(e.passes.begin(), e.passes.end(), [&](const PassDescription& p) { return p.name == named; }))
           return error("/passes/" + std::to_string(i) + "/inputs/" + std::to_string(k),
                        "'" + s + "' names no pass of this effect");
       }
@@ -361,8 +390,20 @@ class Parser {
         pass.skipWhen = *c;
         if (pass.inputs.empty()) return error(pp + "/skip_when", "a skipped pass forwards its first input, and it has none");
       }
+      if (pj.contains("repeat")) {
+        auto r = repeatRule(pj["repeat"], pp + "/repeat", e);
+        if (!r) return r.error();
+        pass.repeat = *r;
+        if (pass.inputs.empty()) return error(pp + "/repeat", "a repeated pass feeds its output back as its first input, and it has none");
+        if (i + 1 == e.passes.size()) return error(pp + "/repeat", "the effect's last pass cannot be repeated (add a pass that reads it)");
+        for (size_t q = 0; q < e.passes.size(); ++q)
+          for (size_t k = 0; k < e.passes[q].inputs.size(); ++k)
+            if (e.passes[q].inputs[k].source == "previous:" + pass.name)
+              return error("/passes/" + std::to_string(q) + "/inputs/" + std::to_string(k),
+                           "a repeated pass cannot be read as 'previous'");
+      }
       if (pass.size.kind == SizeRule::Kind::DivideBy) {
-        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == pass.size.divideBy; });
+        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.size.divideBy; });
         bool numeric = it != e.params.end() && (it->type == ParamType::Int || it->type == ParamType::Enum);
         if (numeric && it->type == ParamType::Int && it->min[0] < 1) numeric = false;
         if (numeric && it->type == ParamType::Enum)

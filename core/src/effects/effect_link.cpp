@@ -109,6 +109,8 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
   for (const auto& pass : desc.passes) {
     for (const auto& c : pass.skipWhen) markNamed(c.param);
     if (pass.size.kind == SizeRule::Kind::DivideBy) markNamed(pass.size.divideBy);
+    if (!pass.repeat.maxParam.empty()) markNamed(pass.repeat.maxParam);
+    if (!pass.repeat.checkEveryParam.empty()) markNamed(pass.repeat.checkEveryParam);
   }
   for (size_t i = 0; i < desc.params.size(); ++i)
     if (!paramUsed[i])

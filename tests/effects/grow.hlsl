@@ -1,0 +1,16 @@
+// See grow.pfx. The state is RGBA8, so r = n/255 exactly and n + 1 rounds back to n + 1.
+cbuffer Params : register(b0) {
+  int limit;
+};
+
+Texture2D source : register(t0);
+
+float4 grow(float4 position : SV_Position) : SV_Target {
+  const float4 c = source.Load(int3(position.xy, 0));
+  const float cap = float(min(limit, int(position.x))) / 255.0;
+  return float4(min(c.r + 1.0 / 255.0, cap), c.g, c.b, c.a);
+}
+
+float4 copy(float4 position : SV_Position) : SV_Target {
+  return source.Load(int3(position.xy, 0));
+}
