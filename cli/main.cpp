@@ -107,6 +107,12 @@ int apply(const cli::Args& args, Registry& registry) {
   if (auto s = support::savePng(args.output, result); !s) return fail(s.error());
   std::cout << "postfx: " << args.input << " → " << args.output << " (" << args.backend << ", "
             << chain.size() << " effect" << (chain.size() == 1 ? "" : "s") << ")\n";
+  for (const IterationReport& r : chain.lastIterations()) {
+    std::cout << "postfx: " << r.pass << ": " << r.iterations << " run(s) of at most " << r.bound << ", ";
+    if (r.checkEvery == 0) std::cout << "never checked (fixed count)\n";
+    else if (r.converged) std::cout << "converged (checked every " << r.checkEvery << ")\n";
+    else std::cout << "bound reached, " << r.changedLast << " pixel(s) still changing\n";
+  }
   return 0;
 }
 

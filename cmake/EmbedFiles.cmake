@@ -1,8 +1,10 @@
-# Script mode: cmake -DOUTPUT=file.cpp -DFUNCTION=name -DBASE=dir -DFILES="a;b" -P EmbedFiles.cmake
+# Script mode: cmake -DOUTPUT=file.cpp -DFUNCTION=name -DBASE=dir -DFILES="a|b" -P EmbedFiles.cmake
+# (FILES separated by '|' or ';')
 # Writes a C++ source defining
 #   std::optional<postfx::IncludedFile> <FUNCTION>(const std::string& name)
 # that returns the text of each file, looked up by its path relative to BASE.
 set(body "")
+string(REPLACE "|" ";" FILES "${FILES}")
 foreach(file IN LISTS FILES)
   file(RELATIVE_PATH rel "${BASE}" "${file}")
   file(READ "${file}" text HEX)

@@ -41,13 +41,16 @@ postfx_warnings(postfx_core_base)
 
 # The shader headers user HLSL may include as "postfx/...", embedded.
 file(GLOB POSTFX_SHADER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_src/include/postfx/*.hlsli)
+# A list in one command-line argument: ';' would split it, so it travels as '|'.
+string(REPLACE ";" "|" shader_header_arg "${POSTFX_SHADER_HEADERS}")
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
           -DFUNCTION=postfx::builtinInclude -DBASE=${PROJECT_SOURCE_DIR}/shaders_src/include
-          "-DFILES=${POSTFX_SHADER_HEADERS}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
+          "-DFILES=${shader_header_arg}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   DEPENDS ${POSTFX_SHADER_HEADERS} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  COMMENT "Embedding shader headers")
+  COMMENT "Embedding shader headers"
+  VERBATIM)
 
 # The library hosts link: the base plus the built-in catalogue, whose
 # generated sources shaders_src/ adds to this target.

@@ -51,6 +51,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/chain_errors_test.cpp
     gpu/plan_test.cpp
     gpu/repeat_test.cpp
+    gpu/canny_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
@@ -60,6 +61,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/host_integration_test.cpp
     gpu/bloom_test.cpp
     reference/reference_edges.cpp
+    reference/reference_canny.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE
