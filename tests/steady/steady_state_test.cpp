@@ -23,10 +23,15 @@
 namespace {
 std::atomic<bool> counting{false};
 std::atomic<size_t> allocations{0};
+// Only the thread that calls apply() is counted: lavapipe runs submitted work
+// on its own worker threads (and builds LLVM modules there, seen in a
+// backtrace: LLVMModuleCreateWithNameInContext under start_thread), which
+// the download a repeated pass's change detector does waits for.
+thread_local bool countedThread = false;
 }  // namespace
 
 void* operator new(std::size_t n) {
-  if (counting.load(std::memory_order_relaxed)) {
+  if (countedThread && counting.load(std::memory_order_relaxed)) {
     allocations.fetch_add(1, std::memory_order_relaxed);
     if (std::getenv("POSTFX_TRAP_ALLOCATION")) std::abort();  // debugging aid: break here
   }
@@ -66,16 +71,21 @@ class ExecutionUncounted final : public Device {
   Device& inner_;
 };
 
+// The chain every case runs: four effects with fusion, culling and pooled
+// targets, then canny (a repeated pass whose change detector reads a 1×1
+// count back every 8 runs).
 size_t allocationsDuring(Device& real, Registry& registry) {
   ExecutionUncounted device(real);
   Chain chain(device, registry);
   for (const char* name : {"sepia", "monochrome", "gaussian_blur"}) EXPECT_TRUE(chain.insert(name).ok()) << name;
   EXPECT_TRUE(chain.insert(std::string(POSTFX_TEST_EFFECTS_DIR) + "/half_box.pfx").ok());
+  EXPECT_TRUE(chain.insert("canny").ok());
   const Image in = encode(support::photoLike(64, 48), Format::RGBA8_UNORM);
   auto tex = device.createTexture({in.width, in.height, in.format});
   EXPECT_TRUE(tex.ok() && device.upload(*tex, in.bytes).ok());
   for (int i = 0; i < 2; ++i) EXPECT_TRUE(chain.apply({*tex, i * 0.016, 0.016}).ok());  // warm-up
   allocations = 0;
+  countedThread = true;
   counting = true;
   for (int i = 0; i < 5; ++i) {
     auto out = chain.apply({*tex, 0.1 + i * 0.016, 0.016});
@@ -85,6 +95,9 @@ size_t allocationsDuring(Device& real, Registry& registry) {
     }
   }
   counting = false;
+  EXPECT_EQ(chain.lastIterations().size(), 1u);
+  if (!chain.lastIterations().empty())
+    std::cout << "  canny.hysteresis: " << chain.lastIterations()[0].iterations << " runs per frame\n";
   device.destroyTexture(*tex);
   return allocations;
 }
