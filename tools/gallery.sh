@@ -17,6 +17,8 @@ cases=(
   "gaussian_blur_s3|--effect gaussian_blur:sigma=3"
   "edges_color_difference|--effect edges_color_difference"
   "sobel|--effect sobel"
+  "canny|--effect canny"
+  "canny_sigma0_bound32|--effect canny:sigma=0:max_iterations=32"
   "tonemap_aces_plus1ev|--effect tonemap:exposure=1"
   "sepia_monochrome_fused|--effect sepia --effect monochrome"
   "auto_exposure_tonemap|--effect auto_exposure --effect tonemap"
