@@ -422,6 +422,129 @@ TEST(HostIntegration, vulkan_hostDeviceAndImportedImages) {
   EXPECT_TRUE(host.messages.lines.empty()) << listMessages(host.messages.lines);
 }
 
+// Host-recorded frames: the host's frames-in-flight loop (two command
+// buffers, two fences), postfx recording into the host's command buffer
+// between beginFrame and endFrame. Checked against the same chain run on
+// postfx's own submissions: bit-identical outputs; canny's hysteresis runs
+// its bound unchecked inside frames (and still reaches the same fixed
+// point); a texture destroyed inside a frame outlives the frame's work (the
+// validation layer would report a destroyed image in use); a parameter that
+// regenerates a lookup uploads inside a frame; download inside a frame is
+// refused; no host validation message anywhere.
+TEST(HostIntegration, vulkan_hostRecordedFrames) {
+  VulkanHost host;
+  const std::string hostError = host.create();
+  ASSERT_TRUE(hostError.empty()) << hostError;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pi.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pi.queueFamilyIndex = host.family;
+  ASSERT_EQ(vkCreateCommandPool(host.device, &pi, nullptr, &pool), VK_SUCCESS);
+  VkCommandBuffer cbs[2] = {};
+  VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ca.commandPool = pool;
+  ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ca.commandBufferCount = 2;
+  ASSERT_EQ(vkAllocateCommandBuffers(host.device, &ca, cbs), VK_SUCCESS);
+  VkFence fences[2] = {};
+  for (VkFence& f : fences) {
+    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    fi.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+    ASSERT_EQ(vkCreateFence(host.device, &fi, nullptr, &f), VK_SUCCESS);
+  }
+
+  const Image input = encode(support::photoLike(64, 40), Format::RGBA8_UNORM);
+  const std::vector<EffectStep> steps = {{"sepia", {}}, {"gaussian_blur", {{"sigma", 1.5}}}, {"canny", {{"max_iterations", int64_t(64)}}}};
+  {
+    vulkan::HostContext context{host.instance, host.physical, host.device, host.queue, host.family};
+    context.framesInFlight = 2;
+    auto created = vulkan::createDevice(context);
+    ASSERT_TRUE(created.ok()) << created.error().describe();
+    vulkan::VulkanDevice& device = **created;
+    auto in = device.createTexture({input.width, input.height, input.format});
+    ASSERT_TRUE(in.ok());
+    ASSERT_TRUE(device.upload(*in, input.bytes).ok());
+    Chain chain(device, testRegistry());
+    std::vector<EffectHandle> handles;
+    for (const auto& st : steps) {
+      auto h = chain.insert(st.name, st.params);
+      ASSERT_TRUE(h.ok()) << h.error().describe();
+      handles.push_back(*h);
+    }
+    // The expectation: postfx's own submissions (canny checks and converges).
+    auto expectedFor = [&](const char* method) {
+      EXPECT_TRUE(chain.setParam(handles[0], "method", std::string(method)).ok());
+      Image img = applyAndRead(device, chain, *in);
+      EXPECT_EQ(chain.lastIterations()[0].checkEvery, 8u);
+      EXPECT_TRUE(chain.lastIterations()[0].converged);
+      std::cout << "  own submission, sepia " << method << ": canny " << chain.lastIterations()[0].iterations
+                << " runs, converged\n";
+      return img;
+    };
+    const Image expectedYiq = expectedFor("yiq");
+    const Image expectedLut = expectedFor("lut");
+    ASSERT_TRUE(chain.setParam(handles[0], "method", std::string("yiq")).ok());
+
+    uint64_t submitted = 0;
+    for (int frame = 0; frame < 6; ++frame) {
+      const int k = frame % 2;
+      ASSERT_EQ(vkWaitForFences(host.device, 1, &fences[k], VK_TRUE, UINT64_MAX), VK_SUCCESS);
+      ASSERT_EQ(vkResetFences(host.device, 1, &fences[k]), VK_SUCCESS);
+      ASSERT_EQ(vkResetCommandBuffer(cbs[k], 0), VK_SUCCESS);
+      VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+      bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+      ASSERT_EQ(vkBeginCommandBuffer(cbs[k], &bi), VK_SUCCESS);
+      ASSERT_TRUE(device.beginFrame(cbs[k]).ok());
+      EXPECT_FALSE(device.beginFrame(cbs[k]).ok()) << "frames do not nest";
+      EXPECT_FALSE(device.readsBackWithinFrame());
+      if (frame == 3) ASSERT_TRUE(chain.setParam(handles[0], "method", std::string("lut")).ok());  // uploads a lookup
+      // Frame 2 reads a texture that is destroyed before the host submits.
+      TextureHandle source = *in;
+      TextureHandle temporary;
+      if (frame == 2) {
+        auto t = device.createTexture({input.width, input.height, input.format});
+        ASSERT_TRUE(t.ok());
+        ASSERT_TRUE(device.upload(*t, input.bytes).ok());
+        temporary = source = *t;
+      }
+      auto out = chain.apply({source});
+      ASSERT_TRUE(out.ok()) << out.error().describe();
+      const IterationReport r = chain.lastIterations()[0];
+      EXPECT_EQ(r.checkEvery, 0u) << "no readback inside a host frame";
+      EXPECT_EQ(r.iterations, 64u) << "so the bound runs";
+      EXPECT_FALSE(r.converged);
+      Image refused(input.width, input.height, input.format);
+      auto d = device.download(*out, refused.bytes);
+      EXPECT_FALSE(d.ok()) << "download inside a host frame";
+      if (!d.ok() && frame == 0) std::cout << "  refused as expected: " << d.error().describe() << "\n";
+      if (temporary) device.destroyTexture(temporary);
+      ASSERT_TRUE(device.endFrame().ok());
+      EXPECT_TRUE(device.readsBackWithinFrame());
+      ASSERT_EQ(vkEndCommandBuffer(cbs[k]), VK_SUCCESS);
+      VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+      si.commandBufferCount = 1;
+      si.pCommandBuffers = &cbs[k];
+      ASSERT_EQ(vkQueueSubmit(host.queue, 1, &si, fences[k]), VK_SUCCESS);
+      ++submitted;
+      if (frame == 2 || frame == 5) {  // the host waits, then reads the result outside a frame
+        ASSERT_EQ(vkWaitForFences(host.device, 1, &fences[k], VK_TRUE, UINT64_MAX), VK_SUCCESS);
+        Image got(input.width, input.height, input.format);
+        ASSERT_TRUE(device.download(*out, got.bytes).ok());
+        expectIdentical(got, frame == 2 ? expectedYiq : expectedLut,
+                        frame == 2 ? "host frame 2 vs own submission" : "host frame 5 (lut) vs own submission");
+      }
+    }
+    EXPECT_FALSE(device.endFrame().ok()) << "endFrame without beginFrame";
+    EXPECT_FALSE(device.beginFrame(VK_NULL_HANDLE).ok());
+    std::cout << "  " << submitted << " host frames submitted\n";
+    vkWaitForFences(host.device, 2, fences, VK_TRUE, UINT64_MAX);
+    device.destroyTexture(*in);
+  }
+  for (VkFence f : fences) vkDestroyFence(host.device, f, nullptr);
+  vkDestroyCommandPool(host.device, pool, nullptr);
+  EXPECT_TRUE(host.messages.lines.empty()) << listMessages(host.messages.lines);
+}
+
 // -------------------------------------------------------------------- GL host
 
 // The few GL entry points the host uses, fetched like a host's loader would.

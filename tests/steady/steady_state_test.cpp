@@ -60,6 +60,7 @@ class ExecutionUncounted final : public Device {
   Result<PipelineHandle> createPipeline(const PipelineDesc& d) override { return inner_.createPipeline(d); }
   void destroyPipeline(PipelineHandle p) override { inner_.destroyPipeline(p); }
   Status draw(const PassDesc& p) override { return inner_.draw(p); }
+  bool readsBackWithinFrame() const override { return inner_.readsBackWithinFrame(); }
   Status submit() override {
     const bool was = counting.exchange(false);
     Status s = inner_.submit();

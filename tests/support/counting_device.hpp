@@ -39,6 +39,7 @@ class CountingDevice final : public Device {
     return inner_.draw(p);
   }
   Status submit() override { return inner_.submit(); }
+  bool readsBackWithinFrame() const override { return inner_.readsBackWithinFrame(); }
 
   size_t textureCreations = 0, pipelineCreations = 0, draws = 0;
   std::set<uint32_t> liveTextures, livePipelines;

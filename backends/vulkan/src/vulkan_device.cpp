@@ -19,12 +19,15 @@ State::~State() {
   if (device != VK_NULL_HANDLE) {
     // submitAndWait() always waits, so nothing of postfx's is in flight unless
     // a wait failed; wait once more (device idle only when postfx owns it).
+    // Host frames: the host promises they completed before it destroys the
+    // device; waiting for the shared queue covers a host that did not wait.
     if (ownsDevice) {
       vkDeviceWaitIdle(device);
-    } else if (inFlight) {
-      vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+    } else {
+      if (inFlight) vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+      if (hostFrame > 0) vkQueueWaitIdle(queue);
     }
-    for (Garbage& g : garbage) release(g);
+    for (Retired& r : garbage) release(r.g);
     garbage.clear();
     for (auto& [id, t] : textures) {
       (void)id;
@@ -53,10 +56,12 @@ State::~State() {
     for (VkSampler smp : samplers) {
       if (smp != VK_NULL_HANDLE) vkDestroySampler(device, smp, nullptr);
     }
-    for (const DescriptorPoolRec& p : descriptorPools) vkDestroyDescriptorPool(device, p.pool, nullptr);
+    for (FrameSlot& slot : slots) {
+      for (const DescriptorPoolRec& p : slot.descriptorPools) vkDestroyDescriptorPool(device, p.pool, nullptr);
+      destroyHostBuffer(device, slot.uniforms);
+    }
     destroyHostBuffer(device, staging);
     destroyHostBuffer(device, readback);
-    destroyHostBuffer(device, uniforms);
     if (fence != VK_NULL_HANDLE) vkDestroyFence(device, fence, nullptr);
     if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, nullptr);  // frees cmd
     if (ownsDevice) vkDestroyDevice(device, nullptr);
@@ -119,11 +124,14 @@ Status State::initCommon() {
       return vkFailure("vkCreateSampler", f == Filter::Linear ? "linear sampler" : "nearest sampler", r);
     }
   }
+  // Slot 0 (postfx's own submissions) gets its ring now; host-frame slots
+  // on their first draw.
+  slots.resize(1 + size_t(framesInFlight));
+  for (FrameSlot& slot : slots) slot.descriptorPools.reserve(16);
   auto ring = createHostBuffer(device, memProps, 64 * 1024, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                false, "uniform ring buffer");
   if (!ring) return ring.error();
-  uniforms = *ring;
-  descriptorPools.reserve(16);
+  slots[0].uniforms = *ring;
   garbage.reserve(64);
   return okStatus();
 }
@@ -168,16 +176,40 @@ Status State::submitAndWait(const char* caller) {
     }
   }
   vkResetCommandPool(device, commandPool, 0);
-  resetFrameResources();
+  resetSlot(slots[0]);
+  for (Retired& r : garbage) r.ownWork = false;
+  releaseCompleted();
   return result;
 }
 
+Result<VkCommandBuffer> State::recordingBuffer() {
+  if (hostCmd != VK_NULL_HANDLE) return hostCmd;
+  POSTFX_TRY(beginRecording());
+  return cmd;
+}
+
 void State::retire(Garbage g) {
-  if (recording) {
-    garbage.push_back(g);
+  Retired r{g, recording, hostFrame};
+  if (!r.ownWork && r.hostFrame == 0) {
+    release(r.g);
   } else {
-    release(g);
+    garbage.push_back(r);
   }
+}
+
+void State::releaseCompleted() {
+  // Host frame F has completed once frame F + framesInFlight has begun (the
+  // host's promise at beginFrame); frames complete in order of their slots.
+  size_t kept = 0;
+  for (Retired& r : garbage) {
+    const bool hostDone = r.hostFrame == 0 || r.hostFrame + framesInFlight <= hostFrame;
+    if (!r.ownWork && hostDone) {
+      release(r.g);
+    } else {
+      garbage[kept++] = r;
+    }
+  }
+  garbage.resize(kept);  // keeps its capacity
 }
 
 void State::release(Garbage& g) {
@@ -209,7 +241,37 @@ VulkanDevice::~VulkanDevice() = default;
 const DeviceInfo& VulkanDevice::info() const { return s_->info; }
 const std::vector<std::string>& VulkanDevice::debugMessages() const { return s_->messages; }
 void VulkanDevice::recordDebugMessage(std::string message) { s_->messages.push_back(std::move(message)); }
-Status VulkanDevice::submit() { return s_->submitAndWait("submit"); }
+Status VulkanDevice::submit() {
+  // Inside a host frame the draws are in the host's command buffer: the
+  // host submits it. (Uploads inside a frame were submitted already.)
+  if (s_->hostCmd != VK_NULL_HANDLE) return okStatus();
+  return s_->submitAndWait("submit");
+}
+
+Status VulkanDevice::beginFrame(VkCommandBuffer commandBuffer) {
+  detail::State& s = *s_;
+  if (commandBuffer == VK_NULL_HANDLE) return makeError(ErrorCode::InvalidArgument, "beginFrame: null command buffer");
+  if (s.hostCmd != VK_NULL_HANDLE)
+    return makeError(ErrorCode::InvalidArgument, "beginFrame: already inside a host frame (call endFrame first)");
+  // postfx's own pending work goes to the queue first, so it precedes the frame.
+  POSTFX_TRY(s.submitAndWait("beginFrame"));
+  s.hostFrame += 1;
+  s.activeSlot = 1 + size_t(s.hostFrame % s.framesInFlight);
+  s.resetSlot(s.slots[s.activeSlot]);  // its previous frame has completed (the host's promise)
+  s.releaseCompleted();
+  s.hostCmd = commandBuffer;
+  return okStatus();
+}
+
+Status VulkanDevice::endFrame() {
+  detail::State& s = *s_;
+  if (s.hostCmd == VK_NULL_HANDLE) return makeError(ErrorCode::InvalidArgument, "endFrame: no host frame was begun");
+  s.hostCmd = VK_NULL_HANDLE;
+  s.activeSlot = 0;
+  return okStatus();
+}
+
+bool VulkanDevice::readsBackWithinFrame() const { return s_->hostCmd == VK_NULL_HANDLE; }
 
 Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options) {
   auto state = std::make_unique<detail::State>();  // address is the messenger's user data
@@ -240,6 +302,11 @@ Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host) {
   state->device = host.device;
   state->queue = host.queue;
   state->queueFamily = host.queueFamilyIndex;
+  if (host.framesInFlight < 1 || host.framesInFlight > 16) {
+    return makeError(ErrorCode::InvalidArgument, "createDevice: HostContext::framesInFlight must be in [1, 16], not " +
+                                                     std::to_string(host.framesInFlight));
+  }
+  state->framesInFlight = host.framesInFlight;
   POSTFX_TRY(state->initCommon());
   return std::unique_ptr<VulkanDevice>(new VulkanDevice(std::move(state)));
 }

@@ -1,5 +1,6 @@
-// Passes: draw() validation and recording, the uniform ring buffer, the
-// descriptor pools, and the per-submission reset. Nothing on the success path
+// Passes: draw() validation and recording (into postfx's command buffer or,
+// inside a host frame, the host's), the per-slot uniform rings and
+// descriptor pools, and their reset. Nothing on the success path
 // of draw() allocates on the host heap once warm-up has sized the ring and
 // the pools (fixed-size arrays on the stack, map look-ups only).
 #include <algorithm>
@@ -23,28 +24,33 @@ Error drawError(ErrorCode code, const PipelineRec* p, const std::string& what) {
 }  // namespace
 
 Result<VkDeviceSize> State::allocateUniforms(std::span<const uint8_t> bytes) {
+  FrameSlot& f = slot();
   const VkDeviceSize align = std::max<VkDeviceSize>(props.limits.minUniformBufferOffsetAlignment, 16);
-  VkDeviceSize offset = alignUp(uniformOffset, align);
-  if (offset + bytes.size() > uniforms.size) {
+  VkDeviceSize offset = alignUp(f.uniformOffset, align);
+  if (offset + bytes.size() > f.uniforms.size) {
     // Warm-up only: the old ring may be referenced by recorded work, so it is
-    // retired until the submission completes; the new one is twice as large.
-    VkDeviceSize size = std::max<VkDeviceSize>(uniforms.size * 2, 64 * 1024);
+    // retired until that work completes; the new one is twice as large.
+    VkDeviceSize size = std::max<VkDeviceSize>(f.uniforms.size * 2, 64 * 1024);
     while (size < alignUp(bytes.size(), align)) size *= 2;
     auto nb = createHostBuffer(device, memProps, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, false,
                                "uniform ring buffer");
     if (!nb) return nb.error();
-    Garbage g;
-    g.buffer = uniforms;
-    retire(g);
-    uniforms = *nb;
+    if (f.uniforms.buffer != VK_NULL_HANDLE) {
+      Garbage g;
+      g.buffer = f.uniforms;
+      retire(g);
+    }
+    f.uniforms = *nb;
     offset = 0;
   }
-  std::memcpy(static_cast<uint8_t*>(uniforms.mapped) + offset, bytes.data(), bytes.size());
-  uniformOffset = offset + bytes.size();
+  std::memcpy(static_cast<uint8_t*>(f.uniforms.mapped) + offset, bytes.data(), bytes.size());
+  f.uniformOffset = offset + bytes.size();
   return offset;
 }
 
 Result<VkDescriptorSet> State::allocateDescriptorSet(const PipelineRec& p) {
+  std::vector<DescriptorPoolRec>& descriptorPools = slot().descriptorPools;
+  size_t& descriptorPoolIndex = slot().descriptorPoolIndex;
   const uint32_t ubos = p.uniformBytes > 0 ? 1u : 0u;
   while (descriptorPoolIndex < descriptorPools.size()) {
     const DescriptorPoolRec& d = descriptorPools[descriptorPoolIndex];
@@ -79,18 +85,16 @@ Result<VkDescriptorSet> State::allocateDescriptorSet(const PipelineRec& p) {
   return set;
 }
 
-void State::resetFrameResources() {
-  for (DescriptorPoolRec& d : descriptorPools) {
+void State::resetSlot(FrameSlot& f) {
+  for (DescriptorPoolRec& d : f.descriptorPools) {
     if (d.setsLeft == kPoolSets) continue;
     vkResetDescriptorPool(device, d.pool, 0);
     d.setsLeft = kPoolSets;
     d.uniformsLeft = kPoolUniforms;
     d.samplersLeft = kPoolSamplers;
   }
-  descriptorPoolIndex = 0;
-  uniformOffset = 0;
-  for (Garbage& g : garbage) release(g);
-  garbage.clear();  // keeps its capacity
+  f.descriptorPoolIndex = 0;
+  f.uniformOffset = 0;
 }
 
 }  // namespace detail
@@ -158,7 +162,9 @@ Status VulkanDevice::draw(const PassDesc& pass) {
                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   }
 
-  POSTFX_TRY(s.beginRecording());
+  auto recorded = s.recordingBuffer();
+  if (!recorded) return recorded.error();
+  const VkCommandBuffer cb = *recorded;
   POSTFX_TRY(s.ensureFramebuffer(target, p.renderPass));
   VkDescriptorSet set = VK_NULL_HANDLE;
   if (p.uniformBytes > 0 || p.textureCount > 0) {
@@ -171,7 +177,7 @@ Status VulkanDevice::draw(const PassDesc& pass) {
     auto allocated = s.allocateDescriptorSet(p);
     if (!allocated) return allocated.error();
     set = *allocated;
-    const VkDescriptorBufferInfo ubo{s.uniforms.buffer, uniformOffset, p.uniformBytes};
+    const VkDescriptorBufferInfo ubo{s.slot().uniforms.buffer, uniformOffset, p.uniformBytes};
     VkWriteDescriptorSet writes[detail::kMaxPassTextures + 1];
     uint32_t n = 0;
     auto write = [&](uint32_t binding, VkDescriptorType type) -> VkWriteDescriptorSet& {
@@ -194,17 +200,17 @@ Status VulkanDevice::draw(const PassDesc& pass) {
   rb.renderPass = p.renderPass;
   rb.framebuffer = target.framebuffer;
   rb.renderArea = {{0, 0}, {target.desc.width, target.desc.height}};
-  vkCmdBeginRenderPass(s.cmd, &rb, VK_SUBPASS_CONTENTS_INLINE);
-  vkCmdBindPipeline(s.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+  vkCmdBeginRenderPass(cb, &rb, VK_SUBPASS_CONTENTS_INLINE);
+  vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
   const VkViewport vp{0.0f, 0.0f, static_cast<float>(target.desc.width),
                       static_cast<float>(target.desc.height), 0.0f, 1.0f};
-  vkCmdSetViewport(s.cmd, 0, 1, &vp);
-  vkCmdSetScissor(s.cmd, 0, 1, &rb.renderArea);
+  vkCmdSetViewport(cb, 0, 1, &vp);
+  vkCmdSetScissor(cb, 0, 1, &rb.renderArea);
   if (set != VK_NULL_HANDLE) {
-    vkCmdBindDescriptorSets(s.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
   }
-  vkCmdDraw(s.cmd, 3, 1, 0, 0);
-  vkCmdEndRenderPass(s.cmd);
+  vkCmdDraw(cb, 3, 1, 0, 0);
+  vkCmdEndRenderPass(cb);
   return okStatus();
 }
 

@@ -74,6 +74,25 @@ struct DescriptorPoolRec {
   uint32_t uniformsLeft = 0;
   uint32_t samplersLeft = 0;
 };
+
+// What draws consume per submission: uniform ring space and descriptor sets.
+// Slot 0 serves postfx's own submissions (reset after each wait); slots
+// 1..framesInFlight serve host-recorded frames in turn (reset when the slot
+// comes round again, by which time the host guarantees its frame completed).
+struct FrameSlot {
+  HostBuffer uniforms;   // persistently mapped ring
+  VkDeviceSize uniformOffset = 0;
+  std::vector<DescriptorPoolRec> descriptorPools;
+  size_t descriptorPoolIndex = 0;
+};
+
+// A retired object and what must finish before it is released: postfx's own
+// pending submission, and/or the host frames up to `hostFrame`.
+struct Retired {
+  Garbage g;
+  bool ownWork = false;
+  uint64_t hostFrame = 0;  // 0: no host frame involved
+};
 inline constexpr uint32_t kPoolSets = 256;
 inline constexpr uint32_t kPoolUniforms = 256;
 inline constexpr uint32_t kPoolSamplers = 1024;
@@ -117,17 +136,26 @@ struct State {
 
   HostBuffer staging;    // upload source, grows only when too small
   HostBuffer readback;   // download destination, grows only when too small
-  HostBuffer uniforms;   // persistently mapped ring, reset after each submission
-  VkDeviceSize uniformOffset = 0;
-  std::vector<DescriptorPoolRec> descriptorPools;  // reset after each submission
-  size_t descriptorPoolIndex = 0;
-  std::vector<Garbage> garbage;                    // released after each submission
+  std::vector<FrameSlot> slots;  // [0] own submissions, [1..framesInFlight] host frames
+  size_t activeSlot = 0;         // the slot draws use now
+  std::vector<Retired> garbage;  // released once what may use them has completed
+
+  // --- host-recorded frames (VulkanDevice::beginFrame/endFrame) ---
+  uint32_t framesInFlight = 2;
+  VkCommandBuffer hostCmd = VK_NULL_HANDLE;  // non-null inside a host frame
+  uint64_t hostFrame = 0;                    // host frames begun so far (serial of the latest)
+
+  // The command buffer draws record into: the host's inside a host frame,
+  // else postfx's own (begun on demand).
+  Result<VkCommandBuffer> recordingBuffer();
+  FrameSlot& slot() { return slots[activeSlot]; }
 
   // --- vulkan_device.cpp ---
   Status initCommon();            // properties, features, command pool, fence, samplers
   Status beginRecording();        // begins the command buffer unless already recording
   Status submitAndWait(const char* caller);  // no-op when nothing is recorded
-  void retire(Garbage g);         // releases now, or after the submission when recording
+  void retire(Garbage g);         // releases now, or once the work that may use it completed
+  void releaseCompleted();        // releases what nothing pending can still use
   void release(Garbage& g);
   void nameObject(VkObjectType type, uint64_t handle, const std::string& name) const;
 
@@ -141,7 +169,7 @@ struct State {
   // --- vulkan_passes.cpp ---
   Result<VkDescriptorSet> allocateDescriptorSet(const PipelineRec& p);
   Result<VkDeviceSize> allocateUniforms(std::span<const uint8_t> bytes);
-  void resetFrameResources();     // after a completed submission
+  void resetSlot(FrameSlot& slot);  // its work completed: rewind ring, reset pools
 };
 
 }  // namespace postfx::vulkan::detail

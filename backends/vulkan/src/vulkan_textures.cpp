@@ -265,6 +265,11 @@ Status VulkanDevice::upload(TextureHandle texture, std::span<const uint8_t> byte
 
 Status VulkanDevice::download(TextureHandle texture, std::span<uint8_t> bytes) {
   detail::State& s = *s_;
+  if (s.hostCmd != VK_NULL_HANDLE) {
+    return makeError(ErrorCode::InvalidArgument,
+                     "download: inside a host frame (beginFrame..endFrame) the frame's draws have not run yet; "
+                     "download after the host's submission of the frame completed, outside a frame");
+  }
   const TextureRec* t = s.findTexture(texture);
   if (t == nullptr) {
     return makeError(ErrorCode::InvalidHandle,

@@ -77,7 +77,8 @@ struct IterationReport {
   std::string pass;            // "canny.hysteresis"
   uint32_t iterations = 0;     // runs this frame
   uint32_t bound = 0;          // the most it may run
-  uint32_t checkEvery = 0;     // 0: never checked (ran `bound` times)
+  uint32_t checkEvery = 0;     // as run this frame; 0: never checked (ran `bound` times), e.g.
+                               // because the device records for the host (readsBackWithinFrame)
   bool converged = false;      // a checked run changed no pixel: the output is the fixed point
   uint64_t changedLast = 0;    // pixels the last checked run changed (0 when converged)
 };

@@ -106,6 +106,10 @@ class Device {
   // Flush recorded work to the API (and, for devices that own their queue,
   // wait for it). After submit() the host may read the outputs.
   virtual Status submit() = 0;
+  // Whether download() sees the work drawn so far in the current frame.
+  // False while draws go into work the host submits later (a Vulkan host
+  // frame): a chain then runs its repeated passes without change checks.
+  virtual bool readsBackWithinFrame() const { return true; }
 };
 
 }  // namespace postfx

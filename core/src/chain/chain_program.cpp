@@ -541,6 +541,10 @@ Status Chain::runRepeated(Program& program, size_t index) {
   report.iterations = 0;
   report.converged = false;
   report.changedLast = 0;
+  // Checks need the count read back now; a device recording for the host
+  // cannot, so the pass then runs its bound (and the report says unchecked).
+  const uint32_t checkEvery = device_.readsBackWithinFrame() ? ep.checkEvery : 0;
+  report.checkEvery = checkEvery;
   // Run k writes buffers[(k - 1) % 2] and reads run k-1's (buffers[k % 2]),
   // the first run reads the declared input.
   for (uint32_t k = 1; k <= ep.maxIterations; ++k) {
@@ -550,7 +554,7 @@ Status Chain::runRepeated(Program& program, size_t index) {
     POSTFX_TRY(device_.draw(draw));
     report.iterations = k;
     program.repeatedResult[ep.value] = draw.target;
-    if (ep.checkEvery == 0 || (k % ep.checkEvery != 0 && k != ep.maxIterations)) continue;
+    if (checkEvery == 0 || (k % checkEvery != 0 && k != ep.maxIterations)) continue;
     auto changed = countChanged(program, index, draw.target, before);
     if (!changed) return changed.error();
     report.changedLast = *changed;

@@ -30,12 +30,25 @@
 // [x] draw(): a render pass with loadOp DONT_CARE (the pass covers the whole
 //     target), storeOp STORE, 3 vertices, no vertex input, no blending, no
 //     depth; viewport/scissor dynamic = the full target.
-// [x] submit(): postfx owns the queue submission for now: it ends its command
-//     buffer, submits it to the queue with a fence and waits. In host mode the
-//     queue is shared: the host must not use it from another thread during a
+// [x] submit(): outside a host frame postfx ends its own command buffer,
+//     submits it to the queue with a fence and waits. In host mode the queue
+//     is shared: the host must not use it from another thread during a
 //     postfx call (Vulkan's external synchronization rule).
-//     PLANNED, NOT DONE YET: recording into the host's command buffer (and
-//     signalling/awaiting host semaphores) instead of submitting.
+// [x] Host frames (host mode): between beginFrame(cmd) and endFrame(),
+//     draw() records into the host's command buffer and submit() records
+//     nothing more; the host submits `cmd` with its own semaphores/fences.
+//     Contract: `cmd` is recording, outside a render pass; imported images
+//     are in SHADER_READ_ONLY_OPTIMAL at that point of `cmd` with the host's
+//     writes made visible (a barrier the host records); and when the host
+//     calls beginFrame, the frame it began HostContext::framesInFlight frames
+//     earlier has completed on the GPU (the usual frames-in-flight loop,
+//     which waits on that frame's fence). Per-frame resources (uniform ring,
+//     descriptor sets) rotate through framesInFlight slots; objects destroyed
+//     while a frame may use them are released framesInFlight frames later.
+//     Inside a frame upload() submits at once through postfx's own command
+//     buffer (it runs before the frame's work), download() is refused (the
+//     frame's draws have not run), and readsBackWithinFrame() is false, so a
+//     chain's repeated passes run their bound without checking.
 // [x] upload()/download() record into the same command buffer as pending
 //     draws (so they are ordered with them) and then submit and wait.
 // [x] Destroying a texture or pipeline that recorded-but-unsubmitted work uses
@@ -47,8 +60,8 @@
 // [x] Errors: every fallible call returns Result/Status naming what failed
 //     (e.g. "vkCreateGraphicsPipelines failed for 'sepia.main':
 //     VK_ERROR_..."); nothing throws or aborts.
-// [ ] Not done: multiple queues, async compute, MSAA, mip maps, host command
-//     buffer recording, thread safety (one device = one thread at a time),
+// [ ] Not done: multiple queues, async compute, MSAA, mip maps, semaphores
+//     owned by postfx, thread safety (one device = one thread at a time),
 //     memory sub-allocation.
 // No global or static mutable state: several devices may coexist.
 #pragma once
@@ -81,6 +94,8 @@ struct HostContext {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queueFamilyIndex = 0;
+  // Host frames (beginFrame) the host may have in flight at once, 1..16.
+  uint32_t framesInFlight = 2;
 };
 
 // An image the host owns. Contract: it is in
@@ -124,6 +139,13 @@ class VulkanDevice final : public postfx::Device {
 
   Status draw(const PassDesc& pass) override;
   Status submit() override;
+  bool readsBackWithinFrame() const override;
+
+  // Host frames (see the checklist above): record into the host's command
+  // buffer until endFrame(). Errors: a null buffer, nesting, endFrame
+  // without beginFrame.
+  Status beginFrame(VkCommandBuffer commandBuffer);
+  Status endFrame();
 
   // Wraps a host image as a texture (see ImportedImage for its contract). Not
   // owned: destroyTexture forgets it and destroys only postfx's view and
