@@ -52,9 +52,11 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/plan_test.cpp
     gpu/repeat_test.cpp
     gpu/canny_test.cpp
+    gpu/motion_blur_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
+    gpu/blur_nonfinite_test.cpp
     gpu/tonemap_test.cpp
     gpu/auto_exposure_test.cpp
     gpu/edges_test.cpp
@@ -62,6 +64,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/bloom_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
+    reference/reference_motion_blur.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE

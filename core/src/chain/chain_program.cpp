@@ -206,18 +206,26 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       continue;
     }
     // Passes nothing reads (backwards from the effect's output pass) are culled.
+    // A pass read as "previous:<pass>" by a live pass is live too (a delay
+    // line of copies is read only that way); those may point forward, so
+    // repeat until nothing changes.
     std::vector<bool> live(passes.size(), !options_.cull);
     live[size_t(outputPass)] = true;
-    for (size_t p = passes.size(); p-- > 0;) {
-      if (!live[p] || skipped[p]) continue;
-      for (const InputSource& s : passes[p].inputSources)
-        if (s.kind == InputSource::Kind::Pass) {
-          const int64_t f = forwardOf(s.index);
-          if (f >= 0) live[size_t(f)] = true;
+    for (bool grew = true; grew;) {
+      grew = false;
+      auto mark = [&](int64_t f) {
+        if (f >= 0 && !live[size_t(f)]) live[size_t(f)] = true, grew = true;
+      };
+      for (size_t p = passes.size(); p-- > 0;) {
+        if (!live[p] || skipped[p]) continue;
+        for (const InputSource& s : passes[p].inputSources) {
+          if (s.kind == InputSource::Kind::Pass) mark(forwardOf(s.index));
+          if (s.kind == InputSource::Kind::Previous && !skipped[s.index]) mark(int64_t(s.index));
         }
-      if (passes[p].desc.size.kind == SizeRule::Kind::SameAs)
-        for (size_t k = 0; k < p; ++k)
-          if (passes[k].desc.name == passes[p].desc.size.sameAs && forwardOf(k) >= 0) live[size_t(forwardOf(k))] = true;
+        if (passes[p].desc.size.kind == SizeRule::Kind::SameAs)
+          for (size_t k = 0; k < p; ++k)
+            if (passes[k].desc.name == passes[p].desc.size.sameAs) mark(forwardOf(k));
+      }
     }
     const TextureDesc effectInput = currentDesc;
     const ExecInput effectInputRef = current;
