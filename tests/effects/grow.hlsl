@@ -4,6 +4,7 @@ cbuffer Params : register(b0) {
 };
 
 Texture2D source : register(t0);
+Texture2D other : register(t1);
 
 float4 grow(float4 position : SV_Position) : SV_Target {
   const float4 c = source.Load(int3(position.xy, 0));
@@ -13,4 +14,11 @@ float4 grow(float4 position : SV_Position) : SV_Target {
 
 float4 copy(float4 position : SV_Position) : SV_Target {
   return source.Load(int3(position.xy, 0));
+}
+
+// grow_shared: red from the repeated pass, green/blue/alpha from the pass between.
+float4 pick(float4 position : SV_Position) : SV_Target {
+  const int3 p = int3(position.xy, 0);
+  const float4 o = other.Load(p);
+  return float4(source.Load(p).r, o.g, o.b, o.a);
 }

@@ -161,6 +161,23 @@ TEST_P(RepeatTest, ChangingTheBoundReplansAndTinyImagesWork) {
   expectRuns(out, 2, 3);
 }
 
+TEST_P(RepeatTest, APassBetweenDoesNotOverwriteTheResult) {
+  // limit 5, checked every run: 6 runs, so the result is in the second
+  // ping-pong target; the rgba8 pass between may not be given that target.
+  for (const uint32_t limit : {5u, 6u}) {
+    Chain chain(device(), testRegistry());
+    ASSERT_TRUE(chain.insert("grow_shared", {{"limit", int64_t(limit)}}).ok());
+    auto plan = chain.plan({37, 9, Format::RGBA8_UNORM});
+    ASSERT_TRUE(plan.ok());
+    ASSERT_EQ(plan->passes.size(), 3u);
+    EXPECT_NE(plan->passes[1].target, plan->passes[0].target);
+    EXPECT_NE(plan->passes[1].target, plan->passes[0].pingTarget) << plan->describe();
+    const Image out = run(chain, 37, 9);
+    EXPECT_EQ(only(chain).iterations, limit + 1);
+    expectRuns(out, limit, limit);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, RepeatTest, ::testing::ValuesIn(backendNames()), backendName);
 
 }  // namespace

@@ -403,11 +403,12 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
   for (size_t v = 0; v < n; ++v) {
     if (persistent[v] || v == outputValue) continue;
     program->valueTarget[v] = allocate(valueDesc[v], uint32_t(v), lastUse[v]);
-    // A repeated pass also needs its second ping-pong target and the change
-    // detector's levels, all busy during its own pass only.
+    // A repeated pass also needs its second ping-pong target (which may hold
+    // the result, so it lives as long as the value) and the change
+    // detector's levels (busy during the pass only).
     ExecPass& ep = program->passes[v];
     if (ep.report < 0) continue;
-    ep.pingTarget = allocate(valueDesc[v], uint32_t(v), uint32_t(v));
+    ep.pingTarget = allocate(valueDesc[v], uint32_t(v), lastUse[v]);
     for (const TextureDesc& level : ep.detectorDescs) ep.detectorTargets.push_back(allocate(level, uint32_t(v), uint32_t(v)));
     plan.passes[v].pingTarget = ep.pingTarget;
     plan.passes[v].detectorTargets = ep.detectorTargets;
