@@ -53,6 +53,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/repeat_test.cpp
     gpu/canny_test.cpp
     gpu/motion_blur_test.cpp
+    gpu/edges_depth_normal_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace postfx::reference {
@@ -92,6 +93,48 @@ PixelsD sobel(const PixelsD& in, const SobelParams& p) {
     }
     o[3] = 1.0;
   }
+  return out;
+}
+
+}  // namespace postfx::reference
+
+namespace postfx::reference {
+
+DepthNormalEdges edgesDepthNormal(const PixelsD& depth, const PixelsD& normals, double depthThreshold,
+                                  double normalThreshold) {
+  const int w = int(depth.width), h = int(depth.height);
+  DepthNormalEdges out{std::vector<uint8_t>(size_t(w) * size_t(h), 0),
+                       std::vector<double>(size_t(w) * size_t(h), std::numeric_limits<double>::infinity())};
+  auto z = [&](int x, int y) { return depth.at(uint32_t(std::clamp(x, 0, w - 1)), uint32_t(std::clamp(y, 0, h - 1)))[0]; };
+  auto n = [&](int x, int y) { return normals.at(uint32_t(std::clamp(x, 0, w - 1)), uint32_t(std::clamp(y, 0, h - 1))); };
+  auto background = [](double v) { return !(v > 0) || !std::isfinite(v); };
+  static constexpr int kNeighbours[4][2] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      const double zp = z(x, y);
+      if (background(zp)) continue;
+      bool nearBackground = false;
+      double crease = -2;
+      const double* np = n(x, y);
+      for (const auto& k : kNeighbours) {
+        const double zq = z(x + k[0], y + k[1]);
+        nearBackground = nearBackground || background(zq);
+        const double* nq = n(x + k[0], y + k[1]);
+        crease = std::max(crease, 1.0 - (np[0] * nq[0] + np[1] * nq[1] + np[2] * nq[2]));
+      }
+      if (nearBackground) {
+        out.edge[i] = 1;
+        continue;
+      }
+      // Per-axis second differences, 0 along an axis at the image border.
+      const double wp = 1.0 / zp;
+      const double ddx = x > 0 && x < w - 1 ? 2 * wp - 1.0 / z(x - 1, y) - 1.0 / z(x + 1, y) : 0.0;
+      const double ddy = y > 0 && y < h - 1 ? 2 * wp - 1.0 / z(x, y - 1) - 1.0 / z(x, y + 1) : 0.0;
+      const double relative = std::fabs(ddx + ddy) * zp;
+      out.margin[i] = std::min(std::fabs(relative - depthThreshold), std::fabs(crease - normalThreshold));
+      out.edge[i] = relative > depthThreshold || crease > normalThreshold;
+    }
   return out;
 }
 

@@ -42,3 +42,18 @@ SobelGradients sobelGradients(const PixelsD& in);
 double relativeLuminance(const double* rgb);
 
 }  // namespace postfx::reference
+
+namespace postfx::reference {
+
+// edges_depth_normal (Hertzmann; see the shader's header for the rules):
+// depth .r = linear view depth (background: not > 0, or non-finite),
+// normals .xyz. Returns the edge mask (1 per edge pixel) and, per pixel, the
+// smallest gap between a tested quantity and its threshold (for tolerances).
+struct DepthNormalEdges {
+  std::vector<uint8_t> edge;
+  std::vector<double> margin;
+};
+DepthNormalEdges edgesDepthNormal(const PixelsD& depth, const PixelsD& normals, double depthThreshold,
+                                  double normalThreshold);
+
+}  // namespace postfx::reference
