@@ -54,6 +54,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/canny_test.cpp
     gpu/motion_blur_test.cpp
     gpu/edges_depth_normal_test.cpp
+    gpu/depth_of_field_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
@@ -66,6 +67,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_motion_blur.cpp
+    reference/reference_depth_of_field.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE
