@@ -19,6 +19,8 @@ cases=(
   "sobel|--effect sobel"
   "canny|--effect canny"
   "canny_sigma0_bound32|--effect canny:sigma=0:max_iterations=32"
+  "cartoon|--effect cartoon"
+  "cartoon_6_levels_no_outline|--effect cartoon:levels=6:edges=none"
   "tonemap_aces_plus1ev|--effect tonemap:exposure=1"
   "sepia_monochrome_fused|--effect sepia --effect monochrome"
   "auto_exposure_tonemap|--effect auto_exposure --effect tonemap"

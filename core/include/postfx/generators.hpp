@@ -36,4 +36,11 @@ const Generator* findGenerator(std::string_view name);
 // with the effect's I and Q. Exposed for the CPU reference.
 void sepiaToneEntry(double y, double i, double q, double rgb[3]);
 
+// "cel_steps" (the cartoon effect; reads levels): the step function of cel
+// shading on display-encoded luma. Entry k of width covers Y' in
+// [k/width, (k+1)/width) and holds, in R, G and B, the linear luminance of the
+// level its centre falls in: q_k = sRGB-decode(min(floor((k + ½)/width ·
+// L), L − 1) / (L − 1)), L = levels ≥ 2: black stays black, white white.
+double celStepEntry(size_t k, size_t width, int levels);
+
 }  // namespace postfx

@@ -236,9 +236,9 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       if (skipped[p]) {
         const InputSource& first = cp.inputSources.front();
         if (first.kind == InputSource::Kind::Pass) passOut[p] = passOut[first.index], passDesc[p] = passDesc[first.index];
-        std::string why = "skipped:";
+        std::string why = "skipped: skip_when holds for";
         for (const auto& c : cp.desc.skipWhen) why += " " + c.param;
-        plan.culled.push_back({inst.def->desc.name + "." + cp.desc.name, why + " at the identity value"});
+        plan.culled.push_back({inst.def->desc.name + "." + cp.desc.name, why});
         continue;
       }
       if (!live[p]) {

@@ -83,9 +83,22 @@ void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> v
   rgba[2] = float(weight.size());
 }
 
+constexpr const char* kCelParams[] = {"levels"};
+
+// Cel-shading steps (layout in generators.hpp).
+void celSteps(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
+  const size_t width = rgba.size() / 4;
+  for (size_t k = 0; k < width; ++k) {
+    const double q = celStepEntry(k, width, int(values[size_t(paramIndex(e, "levels"))][0]));
+    rgba[k * 4 + 0] = rgba[k * 4 + 1] = rgba[k * 4 + 2] = float(q);
+    rgba[k * 4 + 3] = 1.0f;
+  }
+}
+
 const Generator kGenerators[] = {
     {"sepia_tone", kSepiaParams, sepiaLut},
     {"gaussian_taps", kGaussianParams, gaussianTaps},
+    {"cel_steps", kCelParams, celSteps},
 };
 
 }  // namespace
@@ -95,6 +108,12 @@ void sepiaToneEntry(double y, double i, double q, double rgb[3]) {
   rgb[0] = std::clamp(y + 0.956 * i + 0.620 * q, 0.0, 1.0);
   rgb[1] = std::clamp(y - 0.272 * i - 0.647 * q, 0.0, 1.0);
   rgb[2] = std::clamp(y - 1.108 * i + 1.705 * q, 0.0, 1.0);
+}
+
+double celStepEntry(size_t k, size_t width, int levels) {
+  const int n = std::max(levels, 2);
+  const double encoded = std::min(std::floor((double(k) + 0.5) / double(width) * n), double(n - 1)) / double(n - 1);
+  return encoded <= 0.04045 ? encoded / 12.92 : std::pow((encoded + 0.055) / 1.055, 2.4);
 }
 
 const Generator* findGenerator(std::string_view name) {
