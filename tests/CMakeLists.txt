@@ -56,6 +56,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/edges_depth_normal_test.cpp
     gpu/depth_of_field_test.cpp
     gpu/cartoon_test.cpp
+    gpu/perturbation_test.cpp
     gpu/blur_downsample_test.cpp
     gpu/hot_reload_test.cpp
     gpu/blur_test.cpp
@@ -70,6 +71,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_motion_blur.cpp
     reference/reference_depth_of_field.cpp
     reference/reference_cartoon.cpp
+    reference/reference_perturbation.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE
