@@ -1,7 +1,10 @@
 // Bloom (EFFECTS.md §5, thesis 2.5), HDR linear light in and out. Passes (the
-// .pfx): bright (1/2) -> down2 (1/4) -> down3 (1/8) -> horizontal, vertical
-// (gaussian_blur.hlsl's entries and "gaussian_taps" table, at 1/8) -> combine.
-// Sizes round up (ceil), so every level is at least 1x1.
+// .pfx): bright (1/2) -> down2 (1/4) -> down3 (1/8) [-> down4 (1/16) -> down5
+// (1/32) -> down6 (1/64), as deep as `levels`; the deeper downs are skipped by
+// skip_when and forward their input] -> horizontal, vertical (gaussian_blur.hlsl's
+// entries and "gaussian_taps" table, at 1/2^levels, sigma in that level's
+// pixels) -> combine. Sizes round up (ceil), never below 1x1: 3x517 gives
+// 2x259, 1x130, 1x65, 1x33, 1x17, 1x9.
 //
 // Sanitising (both entries, per channel, before anything else):
 //   NaN -> 0; -Inf and negatives -> 0; +Inf and values above 65504 -> 65504.
@@ -12,18 +15,31 @@
 //
 // bright: output texel p averages the exact partition block of the input that
 //   resample.hlsl's `down` uses (at scale 0.5: 1 or 2 columns/rows, so the 2x2
-//   candidates are fetched with a 0/1 mask, no loop). Per texel c (sanitised),
-//   L = Rec.709 luminance, soft knee
-//     curve  = clamp(L - threshold + knee, 0, 2 knee)^2 / (4 knee + 1e-5)
-//     weight = max(curve, L - threshold) / max(L, 1e-5),   b = c.rgb * weight
-//   and the block's Karis average sum(k_i b_i) / sum(k_i), k_i = 1 / (1 + L_i):
-//   a single texel contributes at most b/(1+L) <= c/(1+L), so one firefly of
-//   any value adds at most ~1/3 (grey, against three black neighbours) to its
-//   half-resolution texel. Alpha of the bright levels is 0.
-// down2, down3: resample.hlsl's `down` (the shared box downsample).
+//   candidates are fetched with a 0/1 mask, no loop). Per texel c (sanitised,
+//   alpha too), L = Rec.709 luminance of c.rgb, b = c.rgb * w with w by
+//   `bright_pass`:
+//     soft_knee (0):  curve = clamp(L - threshold + knee, 0, 2 knee)^2 / (4 knee + 1e-5)
+//                     w = max(curve, L - threshold) / max(L, 1e-5)
+//     tonemap (1):    e = max(L - threshold, 0),  w = e / (max(L, 1e-5) * (1 + e))
+//                     (Reinhard on the excess: b has luminance e/(1+e) < 1 and
+//                     the pixel's chromaticity; w <= 1/(1+e) <= 1, the
+//                     denominator >= 1e-5 and <= 65504 * 65505, so w is finite
+//                     for every sanitised input and never a division by 0)
+//     alpha_mask (2): w = saturate(c.a) (the scene's glow mask; threshold and
+//                     knee are not used), so an 8-bit scene blooms selectively
+//   and the block's Karis average sum(k_i b_i) / sum(k_i), k_i = 1 / (1 + L_i)
+//   (every variant): a single texel contributes at most b/(1+L) <= c/(1+L)
+//   against three black neighbours' weight 3, so a grey firefly of any value
+//   above threshold + knee adds at most 1/3 to its half-resolution texel
+//   (tonemap: b < 1, far less) when its block is 2x2. (With an odd width and
+//   height, ceil halving makes the first column and row 1-pixel blocks at
+//   every level, so a firefly at (0, 0) is neither damped nor averaged:
+//   docs/effects.md.) Alpha of the bright levels is 0.
+// down2 .. down6: resample.hlsl's `down` (the shared box downsample).
 // combine: out.rgb = min(c.rgb + intensity * bilinear(vertical, uv), 65504),
 //   c the sanitised input; out.a = c.a. Always finite.
-// Written-out sums and pfx_dot3 (never dot()) keep GL and Vulkan identical.
+// Written-out sums, branch-free selects and pfx_dot3 (never dot()) keep GL and
+// Vulkan identical.
 #include "postfx/color.hlsli"
 
 cbuffer Params : register(b0) {
@@ -32,6 +48,7 @@ cbuffer Params : register(b0) {
   float threshold;
   float knee;
   float intensity;
+  int bright_pass;  // 0 = soft_knee, 1 = tonemap, 2 = alpha_mask
 };
 
 Texture2D source : register(t0);
@@ -44,12 +61,6 @@ float4 pfx_bloom_sanitise(float4 c) {
   float4 x = float4(isnan(c.r) ? 0.0 : c.r, isnan(c.g) ? 0.0 : c.g, isnan(c.b) ? 0.0 : c.b, isnan(c.a) ? 0.0 : c.a);
   return min(max(x, 0.0), 65504.0);
 }
-// The same on rgb only (taking .rgb of the float4 version left an OpUndef alpha
-// that Mesa's GL reports as "used uninitialized").
-float3 pfx_bloom_sanitise3(float3 c) {
-  float3 x = float3(isnan(c.r) ? 0.0 : c.r, isnan(c.g) ? 0.0 : c.g, isnan(c.b) ? 0.0 : c.b);
-  return min(max(x, 0.0), 65504.0);
-}
 
 // Texel q of the block [first, last) (q >= first; q outside: weight 0, the
 // fetch clamped into the texture). No loops, no inout: spirv-cross's GLSL for
@@ -58,14 +69,19 @@ float blockMask(int2 q, int2 last) { return (q.x < last.x && q.y < last.y) ? 1.0
 float4 fetch(int2 q) { return source.Load(int3(min(q, int2(pfx_input_size) - 1), 0)); }
 
 // (b * k, k) of texel q: b its bright-pass colour, k its Karis weight (0 outside).
+// Every variant's weight is computed and one selected (no branch, no loop).
 float4 brightTap(int2 q, int2 last) {
-  const float3 c = pfx_bloom_sanitise3(fetch(q).rgb);
-  const float l = pfx_dot3(PFX_REC709, c);
+  const float4 c = pfx_bloom_sanitise(fetch(q));
+  const float l = pfx_dot3(PFX_REC709, c.rgb);
   const float kc = min(max(l - threshold + knee, 0.0), 2.0 * knee);
   precise float curve = kc * kc / (4.0 * knee + 1e-5);
-  precise float w = max(curve, l - threshold) / max(l, 1e-5);
+  precise float soft = max(curve, l - threshold) / max(l, 1e-5);
+  const float e = max(l - threshold, 0.0);
+  precise float tone = e / (max(l, 1e-5) * (1.0 + e));
+  const float mask = saturate(c.a);
+  const float w = bright_pass == 0 ? soft : (bright_pass == 1 ? tone : mask);
   precise float karis = blockMask(q, last) / (1.0 + l);
-  return float4((c * w) * karis, karis);
+  return float4((c.rgb * w) * karis, karis);
 }
 
 // The exact partition of resample.hlsl's `down`; at scale 0.5 a block is 1 or

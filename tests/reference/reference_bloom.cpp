@@ -17,6 +17,15 @@ namespace {
 
 uint32_t half(uint32_t n) { return std::max(1u, (n + 1) / 2); }
 
+}  // namespace
+
+uint32_t bloomLevelSize(uint32_t n, int level) {
+  for (int i = 0; i < level; ++i) n = half(n);
+  return n;
+}
+
+namespace {
+
 // Output texel x of `out` covers input [first, last) (resample.hlsl's partition).
 void block(uint32_t x, uint32_t in, uint32_t out, uint32_t& first, uint32_t& last) {
   first = uint32_t((uint64_t(x) * in) / out);
@@ -24,6 +33,18 @@ void block(uint32_t x, uint32_t in, uint32_t out, uint32_t& first, uint32_t& las
 }
 
 double luminance(const double* c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+// The bright-pass weight w (b = c * w) of a texel of luminance l, alpha a.
+double brightWeight(double l, double a, const BloomParams& p) {
+  if (p.brightPass == "tonemap") {
+    const double e = std::max(l - p.threshold, 0.0);
+    return e / (std::max(l, 1e-5) * (1.0 + e));
+  }
+  if (p.brightPass == "alpha_mask") return std::clamp(a, 0.0, 1.0);
+  const double kc = std::clamp(l - p.threshold + p.knee, 0.0, 2 * p.knee);
+  const double curve = kc * kc / (4 * p.knee + 1e-5);
+  return std::max(curve, l - p.threshold) / std::max(l, 1e-5);
+}
 
 PixelsD bright(const PixelsD& in, const BloomParams& p) {
   PixelsD out{half(in.width), half(in.height), {}};
@@ -39,9 +60,7 @@ PixelsD bright(const PixelsD& in, const BloomParams& p) {
           double c[3];
           for (int k = 0; k < 3; ++k) c[k] = bloomSanitise(in.at(sx, sy)[k]);
           const double l = luminance(c);
-          const double kc = std::clamp(l - p.threshold + p.knee, 0.0, 2 * p.knee);
-          const double curve = kc * kc / (4 * p.knee + 1e-5);
-          const double w = std::max(curve, l - p.threshold) / std::max(l, 1e-5);
+          const double w = brightWeight(l, bloomSanitise(in.at(sx, sy)[3]), p);
           const double karis = 1.0 / (1.0 + l);
           for (int k = 0; k < 3; ++k) sum[k] += c[k] * w * karis;
           weights += karis;
@@ -75,7 +94,9 @@ PixelsD bloomLevel(const PixelsD& in, const BloomParams& p) {
   GaussianBlurParams g;
   g.sigma = p.sigma;
   g.quality = p.quality;
-  return gaussianBlur(boxDown(boxDown(bright(in, p))), g);
+  PixelsD level = bright(in, p);
+  for (int i = 1; i < p.levels; ++i) level = boxDown(level);
+  return gaussianBlur(level, g);
 }
 
 PixelsD bloom(const PixelsD& in, const BloomParams& p) {
