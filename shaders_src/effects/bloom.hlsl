@@ -31,11 +31,14 @@
 //   (every variant): a single texel contributes at most b/(1+L) <= c/(1+L)
 //   against three black neighbours' weight 3, so a grey firefly of any value
 //   above threshold + knee adds at most 1/3 to its half-resolution texel
-//   (tonemap: b < 1, far less) when its block is 2x2. (With an odd width and
-//   height, ceil halving makes the first column and row 1-pixel blocks at
-//   every level, so a firefly at (0, 0) is neither damped nor averaged:
-//   docs/effects.md.) Alpha of the bright levels is 0.
-// down2 .. down6: resample.hlsl's `down` (the shared box downsample).
+//   (tonemap: b < 1, far less). A block cut short by an odd size (ceil
+//   halving makes the first column/row 1 texel wide) counts its missing
+//   texels as black with weight 1, the same as the pixels beyond the border
+//   of the light: so the bound holds there too, and a firefly at (0, 0) is
+//   damped like any other. Alpha of the bright levels is 0.
+// down2 .. down6: resample.hlsl's `down_padded` (the shared box partition,
+//   area-weighted: a short block's missing texels count as 0, so a texel is
+//   never upsampled over more pixels than it stands for).
 // combine: out.rgb = min(c.rgb + intensity * bilinear(vertical, uv), 65504),
 //   c the sanitised input; out.a = c.a. Always finite.
 // Written-out sums, branch-free selects and pfx_dot3 (never dot()) keep GL and
@@ -99,7 +102,13 @@ float4 bright(float4 position : SV_Position) : SV_Target {
   blockOf(position.xy, first, last);
   precise float4 s = brightTap(first, last) + brightTap(first + int2(1, 0), last) +
                      brightTap(first + int2(0, 1), last) + brightTap(first + int2(1, 1), last);
-  return float4(s.rgb / s.a, 0.0);
+  // Texels a short block lacks (odd sizes) count as black with Karis weight 1.
+  const int2 inSize = int2(pfx_input_size);
+  const int2 outSize = int2(pfx_output_size);
+  const int2 nominal = (inSize + outSize - 1) / outSize;
+  const int2 n = last - first;
+  const float missing = float(nominal.x * nominal.y - n.x * n.y);
+  return float4(s.rgb / (s.a + missing), 0.0);
 }
 
 float4 combine(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {

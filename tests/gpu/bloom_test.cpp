@@ -372,14 +372,14 @@ TEST_P(BloomTest, FireflyEnergyIsBounded) {
       }
 }
 
-// The limit of that bound: in an image of odd width and height, ceil halving
-// makes the first column and row 1-pixel blocks at every level (97 -> 49:
-// block 0 is [0, 1)), so a firefly at (0, 0) has no Karis neighbours and is
-// never averaged down, while the upsample spreads its texel as if it covered
-// (97/13) x (61/8) = 57 pixels (levels 3): its energy is ~54 * intensity * v
-// (5.4e4 for v = 1e4; 9.2e4 at levels 6), not < 4/3 * intensity. Measured
-// here (finite, equal to the reference's), not bounded; one pixel further in,
-// (1, 1), the block is 2x2 again and the bound holds.
+// The corner of an odd image: ceil halving makes the first column and row
+// 1-pixel blocks at every level (97 -> 49: block 0 is [0, 1)). Without care a
+// firefly at (0, 0) would have no Karis neighbours and never be averaged
+// down while the upsample spreads its texel as if it covered ~57 pixels
+// (measured before the fix: 5.4e4 added energy for v = 1e4). The bright pass
+// counts a short block's missing texels as black (Karis weight 1) and the
+// downs are area-weighted (down_padded), so the same bound as anywhere holds
+// at (0, 0), (1, 1) and the centre.
 TEST_P(BloomTest, FireflyInTheCornerOfAnOddImage) {
   DebugMessageGuard guard(backend());
   for (auto [x, y] : {std::pair{0u, 0u}, std::pair{1u, 1u}, std::pair{48u, 30u}})
@@ -401,9 +401,16 @@ TEST_P(BloomTest, FireflyInTheCornerOfAnOddImage) {
       std::cout << "  [bloom] firefly 1e4 at " << x << "," << y << " of 97x61 " << describeParams(p) << ": added energy "
                 << added << " (reference " << expected << "; Karis bound for 2x2 blocks " << p.intensity * 4 / 3 << ")\n";
       EXPECT_NEAR(added, expected, 0.02 * expected + 1e-7) << x << "," << y << " " << describeParams(p);
-      if (x > 0) {  // 2x2 blocks; the upsample weighs a texel (97 / (w_L 2^L)) (61 / (h_L 2^L)) < 1 times the aligned case
-        EXPECT_LT(added, p.intensity * 4.0 / 3.0 * 1.05) << x << "," << y << " " << describeParams(p);
-      }
+      // Short blocks count their missing texels as black (bright) and 0
+      // (the area-weighted downs), so the corner is bounded like the rest:
+      // 4/3 · intensity times the clamp-to-edge blur's gains at the pixel's
+      // level texel (> 1 at the border: the clamped taps pile onto it).
+      const auto weights = reference::gaussianWeights({p.sigma, p.quality});
+      const double gx = clampedGain(int(levelTexel(x, 97, levels)), int(reference::bloomLevelSize(97, levels)), weights);
+      const double gy = clampedGain(int(levelTexel(y, 61, levels)), int(reference::bloomLevelSize(61, levels)), weights);
+      const double bound = p.intensity * 4.0 / 3.0 * gx * gy * 1.05;
+      std::cout << "    bound " << bound << " (gains " << gx << ", " << gy << ")\n";
+      EXPECT_LT(added, bound) << x << "," << y << " " << describeParams(p);
     }
 }
 

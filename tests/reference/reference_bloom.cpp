@@ -65,6 +65,9 @@ PixelsD bright(const PixelsD& in, const BloomParams& p) {
           for (int k = 0; k < 3; ++k) sum[k] += c[k] * w * karis;
           weights += karis;
         }
+      // Missing texels of a short block: black, Karis weight 1.
+      const uint32_t nominal = ((in.width + out.width - 1) / out.width) * ((in.height + out.height - 1) / out.height);
+      weights += double(nominal - (x1 - x0) * (y1 - y0));
       double* o = out.at(x, y);
       for (int k = 0; k < 3; ++k) o[k] = sum[k] / weights;
     }
@@ -83,7 +86,9 @@ PixelsD boxDown(const PixelsD& in) {
       for (uint32_t sy = y0; sy < y1; ++sy)
         for (uint32_t sx = x0; sx < x1; ++sx)
           for (int k = 0; k < 4; ++k) o[k] += in.at(sx, sy)[k];
-      for (int k = 0; k < 4; ++k) o[k] /= double((x1 - x0) * (y1 - y0));
+      // Area-weighted (resample.hlsl's down_padded): divided by the nominal block.
+      const uint32_t nominal = ((in.width + out.width - 1) / out.width) * ((in.height + out.height - 1) / out.height);
+      for (int k = 0; k < 4; ++k) o[k] /= double(nominal);
     }
   return out;
 }

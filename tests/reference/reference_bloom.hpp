@@ -4,9 +4,11 @@
 //   bright: half size (ceil), exact block partition, bright-pass b = c * w on
 //     Rec.709 luminance L by variant (soft_knee: max(knee curve, L - t) /
 //     max(L, 1e-5); tonemap: e / (max(L, 1e-5) (1 + e)), e = max(L - t, 0);
-//     alpha_mask: clamp(alpha, 0, 1)), Karis average with weights 1/(1 + L);
+//     alpha_mask: clamp(alpha, 0, 1)), Karis average with weights 1/(1 + L),
+//     the texels a short block lacks (odd sizes) counted black with weight 1;
 //   levels - 1 box downsamples over exact partitions, each halving with ceil,
-//     never below 1 (1/4 .. 1/2^levels);
+//     never below 1 (1/4 .. 1/2^levels), area-weighted: sums divided by the
+//     nominal block area ceil(in/out) per axis;
 //   reference::gaussianBlur at that level (clamp-to-edge);
 //   combine: min(input + intensity * bilinear(level, texel centre), 65504),
 //     bilinear with clamp-to-edge; alpha = sanitised input alpha.
