@@ -16,11 +16,17 @@ Texture2D b : register(t1);
 
 static const int kBlock = 8;
 
-float4 count(float4 position : SV_Position) : SV_Target {
+// The 8×8 block output texel p covers, cut at the texture's edge.
+void blockOf(float2 position, out int2 first, out int2 n) {
   uint width, height;
   a.GetDimensions(width, height);
-  const int2 first = int2(position.xy) * kBlock;
-  const int2 n = min(first + kBlock, int2(width, height)) - first;
+  first = int2(position) * kBlock;
+  n = min(first + kBlock, int2(width, height)) - first;
+}
+
+float4 count(float4 position : SV_Position) : SV_Target {
+  int2 first, n;
+  blockOf(position.xy, first, n);
   const int total = n.x * n.y;
   float changed = 0.0;
   [loop] for (int i = 0; i < total; ++i) {
@@ -34,10 +40,8 @@ float4 count(float4 position : SV_Position) : SV_Target {
 }
 
 float4 sum(float4 position : SV_Position) : SV_Target {
-  uint width, height;
-  a.GetDimensions(width, height);
-  const int2 first = int2(position.xy) * kBlock;
-  const int2 n = min(first + kBlock, int2(width, height)) - first;
+  int2 first, n;
+  blockOf(position.xy, first, n);
   const int total = n.x * n.y;
   float s = 0.0;
   [loop] for (int i = 0; i < total; ++i) s += a.Load(int3(first.x + i % n.x, first.y + i / n.x, 0)).r;

@@ -22,33 +22,34 @@ cbuffer Params : register(b0) {
 Texture2D source : register(t0);
 SamplerState pfx_sampler : register(s0);
 
-float4 down(float4 position : SV_Position) : SV_Target {
-  const int2 p = int2(position.xy);
+// The block of input texels output texel p covers: [first, first + n).
+void blockOf(int2 p, out int2 first, out int2 n) {
   const int2 inSize = int2(pfx_input_size);
   const int2 outSize = int2(pfx_output_size);
-  const int2 first = (p * inSize) / outSize;
-  const int2 last = max(first + 1, min(((p + 1) * inSize) / outSize, inSize));
-  // One flat loop: nested loops make the GLSL SPIRV-Cross writes carry a
-  // variable Mesa's GL compiler reports as "used uninitialized".
-  const int2 n = last - first;
+  first = (p * inSize) / outSize;
+  n = max(first + 1, min(((p + 1) * inSize) / outSize, inSize)) - first;
+}
+
+// One flat loop: nested loops make the GLSL SPIRV-Cross writes carry a
+// variable Mesa's GL compiler reports as "used uninitialized".
+float4 blockSum(int2 first, int2 n) {
   const int count = n.x * n.y;
   float4 sum = float4(0, 0, 0, 0);
   [loop] for (int i = 0; i < count; ++i) sum += source.Load(int3(first.x + i % n.x, first.y + i / n.x, 0));
-  return sum / float(count);
+  return sum;
+}
+
+float4 down(float4 position : SV_Position) : SV_Target {
+  int2 first, n;
+  blockOf(int2(position.xy), first, n);
+  return blockSum(first, n) / float(n.x * n.y);
 }
 
 float4 down_padded(float4 position : SV_Position) : SV_Target {
-  const int2 p = int2(position.xy);
-  const int2 inSize = int2(pfx_input_size);
-  const int2 outSize = int2(pfx_output_size);
-  const int2 first = (p * inSize) / outSize;
-  const int2 last = max(first + 1, min(((p + 1) * inSize) / outSize, inSize));
-  const int2 n = last - first;
-  const int2 nominal = (inSize + outSize - 1) / outSize;
-  const int count = n.x * n.y;
-  float4 sum = float4(0, 0, 0, 0);
-  [loop] for (int i = 0; i < count; ++i) sum += source.Load(int3(first.x + i % n.x, first.y + i / n.x, 0));
-  return sum / float(nominal.x * nominal.y);
+  int2 first, n;
+  blockOf(int2(position.xy), first, n);
+  const int2 nominal = (int2(pfx_input_size) + int2(pfx_output_size) - 1) / int2(pfx_output_size);
+  return blockSum(first, n) / float(nominal.x * nominal.y);
 }
 
 float4 up(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {

@@ -140,15 +140,8 @@ uint32_t checkEveryOf(const ParamOverrides& params) {
   return 8;
 }
 
-class CannyTest : public ::testing::TestWithParam<std::string> {
+class CannyTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   // Runs canny on `pixels` (as RGBA8), compares with the reference, prints
   // and checks; returns the GPU run.
   CannyRun check(const std::string& what, const PixelsD& pixels, const ParamOverrides& params) {
@@ -176,11 +169,8 @@ class CannyTest : public ::testing::TestWithParam<std::string> {
     return run;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 size_t edgeCount(const Image& img) {
   size_t n = 0;
@@ -300,7 +290,7 @@ TEST_P(CannyTest, TinyAndOddSizes) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, CannyTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, CannyTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 TEST(CrossBackendCanny, GlMatchesVulkan) {
   const Image input = encode(support::photoLike(192, 128), Format::RGBA8_UNORM);

@@ -18,15 +18,8 @@
 namespace postfx::testing {
 namespace {
 
-class CartoonTest : public ::testing::TestWithParam<std::string> {
+class CartoonTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   void check(const std::string& what, const PixelsD& pixels, const ParamOverrides& params,
              const reference::CartoonParams& rp, const PixelsD* depth = nullptr, const PixelsD* normals = nullptr) {
     const Image in = encode(pixels, Format::RGBA8_UNORM);
@@ -72,11 +65,8 @@ class CartoonTest : public ::testing::TestWithParam<std::string> {
     EXPECT_EQ(bad, 0u) << what;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 TEST_P(CartoonTest, MatchesReference) {
   const PixelsD photo = support::photoLike(128, 80);
@@ -124,7 +114,7 @@ TEST_P(CartoonTest, OnlySceneOutlinesAskForSceneBuffers) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, CartoonTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, CartoonTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

@@ -33,42 +33,25 @@ PixelsD depthRamp(uint32_t w, uint32_t h) {
   return d;
 }
 
-class DepthOfFieldTest : public ::testing::TestWithParam<std::string> {
+class DepthOfFieldTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   Image run(const Image& color, const PixelsD& depth, const ParamOverrides& params) {
     Chain chain(device(), testRegistry());
     auto h = chain.insert("depth_of_field", params);
     EXPECT_TRUE(h.ok()) << h.error().describe();
-    const Image depthImage = encode(depth, Format::RGBA32F);
-    auto c = device().createTexture({color.width, color.height, color.format});
-    auto d = device().createTexture({depth.width, depth.height, Format::RGBA32F});
-    EXPECT_TRUE(c.ok() && d.ok());
-    EXPECT_TRUE(device().upload(*c, color.bytes).ok() && device().upload(*d, depthImage.bytes).ok());
-    FrameInputs frame{*c};
-    frame.depth = *d;
+    const TextureHandle c = upload(color), d = upload(encode(depth, Format::RGBA32F));
+    FrameInputs frame{c};
+    frame.depth = d;
     auto out = chain.apply(frame);
     EXPECT_TRUE(out.ok()) << out.error().describe();
-    Image img(color.width, color.height, color.format);
-    if (out.ok()) {
-      EXPECT_TRUE(device().download(*out, img.bytes).ok());
-    }
-    device().destroyTexture(*c);
-    device().destroyTexture(*d);
+    Image img = out.ok() ? download(*out) : Image{};
+    device().destroyTexture(c);
+    device().destroyTexture(d);
     return img;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 TEST_P(DepthOfFieldTest, MatchesReference) {
   struct Case {
@@ -129,7 +112,7 @@ TEST_P(DepthOfFieldTest, SigmaZeroIsCulledAndThePlanAsksForDepth) {
   EXPECT_TRUE(plan->passes.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, DepthOfFieldTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, DepthOfFieldTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

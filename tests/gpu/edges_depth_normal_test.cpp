@@ -59,20 +59,8 @@ Scene syntheticScene(bool withObjects, bool withSky) {
   return s;
 }
 
-class DepthNormalEdgesTest : public ::testing::TestWithParam<std::string> {
+class DepthNormalEdgesTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
-  TextureHandle upload(const Image& img) {
-    auto t = device().createTexture({img.width, img.height, img.format});
-    EXPECT_TRUE(t.ok() && device().upload(*t, img.bytes).ok());
-    return *t;
-  }
   Image run(const Scene& s, const ParamOverrides& params) {
     Chain chain(device(), testRegistry());
     EXPECT_TRUE(chain.insert("edges_depth_normal", params).ok());
@@ -84,10 +72,7 @@ class DepthNormalEdgesTest : public ::testing::TestWithParam<std::string> {
     frame.normals = n;
     auto out = chain.apply(frame);
     EXPECT_TRUE(out.ok()) << out.error().describe();
-    Image img(kW, kH, Format::RGBA8_UNORM);
-    if (out.ok()) {
-      EXPECT_TRUE(device().download(*out, img.bytes).ok());
-    }
+    Image img = out.ok() ? download(*out) : Image{};
     for (TextureHandle t : {c, d, n}) device().destroyTexture(t);
     return img;
   }
@@ -110,11 +95,8 @@ class DepthNormalEdgesTest : public ::testing::TestWithParam<std::string> {
     return edges;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 bool maskAt(const Image& m, uint32_t x, uint32_t y) { return m.bytes[(size_t(y) * m.width + x) * 4] == 255; }
 
@@ -174,7 +156,7 @@ TEST_P(DepthNormalEdgesTest, ThePlanAsksForDepthAndNormals) {
   EXPECT_FALSE(plan->inputs.velocity);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, DepthNormalEdgesTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, DepthNormalEdgesTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

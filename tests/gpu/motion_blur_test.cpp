@@ -24,15 +24,8 @@
 namespace postfx::testing {
 namespace {
 
-class MotionBlurTest : public ::testing::TestWithParam<std::string> {
+class MotionBlurTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   // Runs `steps` on every frame in turn (one chain, so histories carry over);
   // `velocity` (optional) is the scene buffer for every frame.
   std::vector<Image> runFrames(const std::vector<Image>& frames, const std::vector<EffectStep>& steps,
@@ -69,11 +62,8 @@ class MotionBlurTest : public ::testing::TestWithParam<std::string> {
     return out;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 PixelsD constant(uint32_t w, uint32_t h, double v) {
   PixelsD p{w, h, std::vector<double>(size_t(w) * h * 4, v)};
@@ -263,7 +253,7 @@ TEST_P(MotionBlurTest, ThePlanAsksForVelocity) {
   device().destroyTexture(*t);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, MotionBlurTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, MotionBlurTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

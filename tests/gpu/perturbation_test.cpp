@@ -19,35 +19,21 @@
 namespace postfx::testing {
 namespace {
 
-class PerturbationTest : public ::testing::TestWithParam<std::string> {
+class PerturbationTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   Image run(const Image& in, const ParamOverrides& params, double time) {
     Chain chain(device(), testRegistry());
     EXPECT_TRUE(chain.insert("heat_shimmer", params).ok());
-    auto t = device().createTexture({in.width, in.height, in.format});
-    EXPECT_TRUE(t.ok() && device().upload(*t, in.bytes).ok());
-    auto out = chain.apply({*t, time, 1.0 / 60});
+    const TextureHandle t = upload(in);
+    auto out = chain.apply({t, time, 1.0 / 60});
     EXPECT_TRUE(out.ok()) << out.error().describe();
-    Image img(in.width, in.height, in.format);
-    if (out.ok()) {
-      EXPECT_TRUE(device().download(*out, img.bytes).ok());
-    }
-    device().destroyTexture(*t);
+    Image img = out.ok() ? download(*out) : Image{};
+    device().destroyTexture(t);
     return img;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 // The photo-like image with a soft heat mask in alpha: a Gaussian blob.
 PixelsD withHeatMask(PixelsD p) {
@@ -94,7 +80,7 @@ TEST_P(PerturbationTest, ReadsTimeAndAmountZeroIsCulled) {
   EXPECT_TRUE(plan->passes.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, PerturbationTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, PerturbationTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

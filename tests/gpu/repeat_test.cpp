@@ -15,15 +15,8 @@
 namespace postfx::testing {
 namespace {
 
-class RepeatTest : public ::testing::TestWithParam<std::string> {
+class RepeatTest : public BackendTest {
  protected:
-  void SetUp() override {
-    backend_ = &sharedBackend(GetParam());
-    guard_.emplace(*backend_);
-  }
-  void TearDown() override { guard_.reset(); }
-  Device& device() { return backend_->device(); }
-
   // Runs grow on a black w×h RGBA8 image; returns the output.
   Image run(Chain& chain, uint32_t w, uint32_t h) {
     Image black(w, h, Format::RGBA8_UNORM);
@@ -57,11 +50,8 @@ class RepeatTest : public ::testing::TestWithParam<std::string> {
     return r;
   }
 
-  TestBackend* backend_ = nullptr;
-  std::optional<DebugMessageGuard> guard_;
 };
 
-std::string backendName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
 
 TEST_P(RepeatTest, RunsUntilNothingChangesAndSaysSo) {
   for (const uint32_t limit : {5u, 6u}) {  // fixed point after an odd / even number of runs
@@ -178,7 +168,7 @@ TEST_P(RepeatTest, APassBetweenDoesNotOverwriteTheResult) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, RepeatTest, ::testing::ValuesIn(backendNames()), backendName);
+INSTANTIATE_TEST_SUITE_P(Backends, RepeatTest, ::testing::ValuesIn(backendNames()), backendParamName);
 
 }  // namespace
 }  // namespace postfx::testing

@@ -68,3 +68,31 @@ Image runChainWith(Device& device, Registry& registry, const Image& input, const
 }
 
 }  // namespace postfx::testing
+
+namespace postfx::testing {
+
+TextureHandle BackendTest::upload(const Image& img) {
+  auto t = device().createTexture({img.width, img.height, img.format});
+  if (!t) {
+    ADD_FAILURE() << t.error().describe();
+    return {};
+  }
+  if (auto s = device().upload(*t, img.bytes); !s) ADD_FAILURE() << s.error().describe();
+  return *t;
+}
+
+Image BackendTest::download(TextureHandle texture) {
+  auto d = device().describe(texture);
+  if (!d) {
+    ADD_FAILURE() << d.error().describe();
+    return {};
+  }
+  Image img(d->width, d->height, d->format);
+  if (auto s = device().download(texture, img.bytes); !s) {
+    ADD_FAILURE() << s.error().describe();
+    return {};
+  }
+  return img;
+}
+
+}  // namespace postfx::testing

@@ -29,6 +29,28 @@ class DebugMessageGuard {
   size_t seen_;
 };
 
+// The per-backend test fixture: GetParam() names the backend (backendNames());
+// the guard fails the test on any debug message seen while it ran.
+class BackendTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    backend_ = &sharedBackend(GetParam());
+    guard_.emplace(*backend_);
+  }
+  void TearDown() override { guard_.reset(); }
+  Device& device() { return backend_->device(); }
+
+  // A texture holding `img` (the test fails if that is impossible).
+  TextureHandle upload(const Image& img);
+  // The whole texture read back, in its own size and format.
+  Image download(TextureHandle texture);
+
+  TestBackend* backend_ = nullptr;
+  std::optional<DebugMessageGuard> guard_;
+};
+// Test-name suffix for INSTANTIATE_TEST_SUITE_P over backendNames().
+inline std::string backendParamName(const ::testing::TestParamInfo<std::string>& info) { return info.param; }
+
 struct EffectStep {
   std::string name;
   ParamOverrides params;
