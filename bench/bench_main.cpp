@@ -1,0 +1,94 @@
+// postfx_bench: every case of bench_effects/accuracy/chain.cpp on every
+// backend, as Google Benchmark benchmarks named "<backend>/<case>".
+//
+//   postfx_bench [--postfx_size=WxH | --postfx_smoke] [Google Benchmark flags]
+//
+// Size: --postfx_size, else $POSTFX_BENCH_SIZE, else 1920x1080;
+// --postfx_smoke is 128x72 (CI: proves every case runs, measures nothing).
+// Times mean something only as ratios to the copy pass of the same run
+// (counter x_copy; tools/bench_table.py writes the table): here the
+// rasteriser is a CPU (docs/benchmarks.md).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench_cases.hpp"
+#include "bench_devices.hpp"
+
+namespace {
+
+std::optional<postfx::bench::Size> parseSize(const char* text) {
+  unsigned w = 0, h = 0;
+  char tail = 0;
+  if (std::sscanf(text, "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 || w > 16384 || h > 16384)
+    return std::nullopt;
+  return postfx::bench::Size{w, h};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace postfx::bench;
+  Size size;
+  const char* sizeText = std::getenv("POSTFX_BENCH_SIZE");
+  // Take our flags out before Google Benchmark sees the rest.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strncmp(argv[i], "--postfx_size=", 14) == 0) {
+      sizeText = argv[i] + 14;
+    } else if (std::strcmp(argv[i], "--postfx_smoke") == 0) {
+      sizeText = "128x72";
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  if (sizeText != nullptr) {
+    auto parsed = parseSize(sizeText);
+    if (!parsed) {
+      std::fprintf(stderr, "postfx_bench: size '%s' is not WxH (1..16384 each)\n", sizeText);
+      return 2;
+    }
+    size = *parsed;
+  }
+
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::AddCustomContext("postfx_size", std::to_string(size.width) + "x" + std::to_string(size.height));
+  benchmark::AddCustomContext("postfx_wait", "apply + 1x1 sync probe + 4-byte download per iteration");
+
+  std::vector<Case> cases = effectCases();
+  for (auto* more : {&accuracyCases, &chainCases})
+    for (Case& c : more()) cases.push_back(std::move(c));
+  // The unit once more at the end of each backend's cases: its time against
+  // the first shows how far the machine's speed drifted during the run.
+  for (const Case& c : effectCases())
+    if (c.unit) {
+      Case again = c;
+      again.name = "unit/copy-end";
+      again.unit = false;
+      cases.push_back(std::move(again));
+    }
+  for (const std::string& backend : backendNames())
+    for (const Case& c : cases) {
+      benchmark::RegisterBenchmark((backend + "/" + c.name).c_str(),
+                                   [backend, c, size](benchmark::State& state) { runCase(state, backend, c, size); })
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond);
+    }
+
+  benchmark::RunSpecifiedBenchmarks();
+  releasePrepared();
+  releaseBackends();
+  benchmark::Shutdown();
+  if (failedCases() > 0) {
+    std::fprintf(stderr, "postfx_bench: %d benchmark(s) failed (see error_message above)\n", failedCases());
+    return 1;
+  }
+  return 0;
+}
