@@ -35,7 +35,9 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_blur.cpp
     reference/reference_tonemap.cpp
     reference/reference_auto_exposure.cpp
-    reference/reference_bloom.cpp)
+    reference/reference_bloom.cpp
+    reference/reference_resample.cpp
+    reference/reference_motion_blur.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -68,7 +70,6 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/bloom_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
-    reference/reference_motion_blur.cpp
     reference/reference_depth_of_field.cpp
     reference/reference_cartoon.cpp
     reference/reference_perturbation.cpp

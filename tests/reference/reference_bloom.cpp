@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "reference/reference_effects.hpp"
+#include "reference/reference_resample.hpp"
 
 namespace postfx::reference {
 
@@ -26,12 +27,6 @@ uint32_t bloomLevelSize(uint32_t n, int level) {
 
 namespace {
 
-// Output texel x of `out` covers input [first, last) (resample.hlsl's partition).
-void block(uint32_t x, uint32_t in, uint32_t out, uint32_t& first, uint32_t& last) {
-  first = uint32_t((uint64_t(x) * in) / out);
-  last = std::max(first + 1, std::min(uint32_t((uint64_t(x + 1) * in) / out), in));
-}
-
 double luminance(const double* c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
 
 // The bright-pass weight w (b = c * w) of a texel of luminance l, alpha a.
@@ -52,8 +47,8 @@ PixelsD bright(const PixelsD& in, const BloomParams& p) {
   for (uint32_t y = 0; y < out.height; ++y)
     for (uint32_t x = 0; x < out.width; ++x) {
       uint32_t x0, x1, y0, y1;
-      block(x, in.width, out.width, x0, x1);
-      block(y, in.height, out.height, y0, y1);
+      resampleBlock(x, in.width, out.width, x0, x1);
+      resampleBlock(y, in.height, out.height, y0, y1);
       double sum[3] = {0, 0, 0}, weights = 0;
       for (uint32_t sy = y0; sy < y1; ++sy)
         for (uint32_t sx = x0; sx < x1; ++sx) {
@@ -66,29 +61,10 @@ PixelsD bright(const PixelsD& in, const BloomParams& p) {
           weights += karis;
         }
       // Missing texels of a short block: black, Karis weight 1.
-      const uint32_t nominal = ((in.width + out.width - 1) / out.width) * ((in.height + out.height - 1) / out.height);
+      const uint32_t nominal = nominalBlock(in.width, out.width) * nominalBlock(in.height, out.height);
       weights += double(nominal - (x1 - x0) * (y1 - y0));
       double* o = out.at(x, y);
       for (int k = 0; k < 3; ++k) o[k] = sum[k] / weights;
-    }
-  return out;
-}
-
-PixelsD boxDown(const PixelsD& in) {
-  PixelsD out{half(in.width), half(in.height), {}};
-  out.rgba.assign(size_t(out.width) * out.height * 4, 0.0);
-  for (uint32_t y = 0; y < out.height; ++y)
-    for (uint32_t x = 0; x < out.width; ++x) {
-      uint32_t x0, x1, y0, y1;
-      block(x, in.width, out.width, x0, x1);
-      block(y, in.height, out.height, y0, y1);
-      double* o = out.at(x, y);
-      for (uint32_t sy = y0; sy < y1; ++sy)
-        for (uint32_t sx = x0; sx < x1; ++sx)
-          for (int k = 0; k < 4; ++k) o[k] += in.at(sx, sy)[k];
-      // Area-weighted (resample.hlsl's down_padded): divided by the nominal block.
-      const uint32_t nominal = ((in.width + out.width - 1) / out.width) * ((in.height + out.height - 1) / out.height);
-      for (int k = 0; k < 4; ++k) o[k] /= double(nominal);
     }
   return out;
 }
@@ -100,7 +76,7 @@ PixelsD bloomLevel(const PixelsD& in, const BloomParams& p) {
   g.sigma = p.sigma;
   g.quality = p.quality;
   PixelsD level = bright(in, p);
-  for (int i = 1; i < p.levels; ++i) level = boxDown(level);
+  for (int i = 1; i < p.levels; ++i) level = boxDown(level, half(level.width), half(level.height), true);
   return gaussianBlur(level, g);
 }
 

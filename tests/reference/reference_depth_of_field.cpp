@@ -5,33 +5,9 @@
 #include <cmath>
 
 #include "reference/reference_effects.hpp"
-#include "reference/reference_motion_blur.hpp"
+#include "reference/reference_resample.hpp"
 
 namespace postfx::reference {
-
-PixelsD boxDown(const PixelsD& in, uint32_t ow, uint32_t oh) {
-  PixelsD out{ow, oh, std::vector<double>(size_t(ow) * oh * 4, 0.0)};
-  for (uint32_t y = 0; y < oh; ++y)
-    for (uint32_t x = 0; x < ow; ++x) {
-      const uint32_t x0 = uint32_t(uint64_t(x) * in.width / ow), y0 = uint32_t(uint64_t(y) * in.height / oh);
-      const uint32_t x1 = std::max(x0 + 1, std::min(uint32_t(uint64_t(x + 1) * in.width / ow), in.width));
-      const uint32_t y1 = std::max(y0 + 1, std::min(uint32_t(uint64_t(y + 1) * in.height / oh), in.height));
-      double* o = out.at(x, y);
-      for (uint32_t v = y0; v < y1; ++v)
-        for (uint32_t u = x0; u < x1; ++u)
-          for (int c = 0; c < 4; ++c) o[c] += in.at(u, v)[c];
-      for (int c = 0; c < 4; ++c) o[c] /= double((x1 - x0) * (y1 - y0));
-    }
-  return out;
-}
-
-PixelsD bilinearUp(const PixelsD& in, uint32_t ow, uint32_t oh) {
-  PixelsD out{ow, oh, std::vector<double>(size_t(ow) * oh * 4, 0.0)};
-  for (uint32_t y = 0; y < oh; ++y)
-    for (uint32_t x = 0; x < ow; ++x)
-      bilinear(in, (x + 0.5) * in.width / ow, (y + 0.5) * in.height / oh, out.at(x, y));
-  return out;
-}
 
 std::vector<double> depthOfFieldCoc(const PixelsD& depth, const DepthOfFieldParams& p) {
   std::vector<double> c(size_t(depth.width) * depth.height);

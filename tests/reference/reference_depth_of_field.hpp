@@ -1,6 +1,5 @@
 // CPU reference of depth_of_field (see its shader's header), double
-// precision, plus the shared resampling steps it uses: the box downsample over
-// an exact partition and the bilinear upsample at texel centres.
+// precision, built on the resampling references (reference_resample.hpp).
 #pragma once
 
 #include <string>
@@ -8,12 +7,6 @@
 #include "postfx/image.hpp"
 
 namespace postfx::reference {
-
-// resample.hlsl's `down`: output texel x covers input columns
-// [floor(x·in/out), floor((x+1)·in/out)) (at least one), likewise rows.
-PixelsD boxDown(const PixelsD& in, uint32_t outWidth, uint32_t outHeight);
-// resample.hlsl's `up`: bilinear at the output texel centre, clamp-to-edge.
-PixelsD bilinearUp(const PixelsD& in, uint32_t outWidth, uint32_t outHeight);
 
 struct DepthOfFieldParams {
   double focus = 5.0, range = 2.0, transition = 4.0, sigma = 4.0;
