@@ -19,6 +19,10 @@ if(POSTFX_BUILD_GL)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)  # libosmesa6-dev
   find_path(POSTFX_GLCOREARB_DIR GL/glcorearb.h REQUIRED)   # libgl-dev
 endif()
+if(POSTFX_BUILD_TOOLS)
+  find_package(TinyGLTF CONFIG REQUIRED)       # libtinygltf-dev: TinyGLTF::TinyGLTF (the demo's glTF loader)
+  find_package(glfw3 3.3 CONFIG REQUIRED)      # libglfw3-dev: glfw (the demo's windowed mode)
+endif()
 if(POSTFX_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)          # libgtest-dev
 endif()

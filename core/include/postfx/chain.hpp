@@ -56,6 +56,7 @@ struct FrameInputs {
   TextureHandle depth;
   TextureHandle normals;
   TextureHandle velocity;
+  TextureHandle masks;  // r heat distortion, g plasma-glass coverage, b fire emitter (0..1)
 };
 
 struct ChainOptions {

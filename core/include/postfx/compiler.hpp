@@ -43,6 +43,14 @@ struct CompileOptions {
   bool optimize = true;          // spirv-opt performance passes
   IncludeResolver resolveInclude;  // null: includes resolve against the includer's
                                    // folder, then the built-in postfx/ headers
+  // true: the module is an effect pass (or the full-screen vertex shader) and
+  // must fit the chain's pass interface: one float4 SV_Target0, fragment
+  // inputs the full-screen vertex shader provides, cbuffer members scalars or
+  // vectors (they are parameters). false: a host's own shader (the demo's
+  // scene renderer): any stage I/O, matrices in the cbuffer; the binding
+  // convention and the GL traps (push constants, separate samplers, storage
+  // resources, sets other than 0) are still refused.
+  bool effectInterface = true;
 };
 
 // One member of the binding-0 cbuffer, as laid out by the HLSL packing rules.

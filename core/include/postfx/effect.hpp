@@ -36,7 +36,7 @@ struct ResourceDesc {
 struct PassInputDesc {
   // "input" (the effect's input image), the name of an earlier pass of this
   // effect, the name of a resource, a scene buffer the renderer supplies
-  // ("scene:depth", "scene:normals", "scene:velocity"), or "previous" /
+  // ("scene:depth", "scene:normals", "scene:velocity", "scene:masks"), or "previous" /
   // "previous:<pass>": what the effect's last pass / the named pass (any
   // pass of the effect, itself included) wrote in the previous frame (zero
   // before the first frame; the reserved uniform pfx_history_valid says which).
@@ -148,8 +148,8 @@ struct InputSource {
   enum class Kind : uint8_t { EffectInput, Pass, Resource, Scene, Previous } kind = Kind::EffectInput;
   uint32_t index = 0;  // Pass: pass index; Resource: resource index; Scene: SceneBuffer
 };
-enum class SceneBuffer : uint8_t { Depth = 0, Normals = 1, Velocity = 2 };
-inline constexpr const char* kSceneSources[] = {"scene:depth", "scene:normals", "scene:velocity"};
+enum class SceneBuffer : uint8_t { Depth = 0, Normals = 1, Velocity = 2, Masks = 3 };
+inline constexpr const char* kSceneSources[] = {"scene:depth", "scene:normals", "scene:velocity", "scene:masks"};
 
 struct CompiledPass {
   PassDescription desc;

@@ -18,6 +18,7 @@ struct PlanInputs {
   bool depth = false;      // some pass reads "scene:depth"
   bool normals = false;    // "scene:normals"
   bool velocity = false;   // "scene:velocity"
+  bool masks = false;      // "scene:masks" (heat / plasma glass / fire coverage)
   bool time = false;       // some pass reads pfx_time or pfx_dt
   bool previousFrames = false;  // some effect reads its previous output (the chain keeps it)
 };

@@ -53,7 +53,7 @@ std::string Plan::describe() const {
   out << passes.size() << " pass(es), " << targets.size() << " transient target(s) = " << targetBytes
       << " B (unshared: " << unsharedBytes << " B), fused away: " << fusedPasses << ", compilations: " << compilations
       << "\n  inputs: color" << (inputs.depth ? ", depth" : "") << (inputs.normals ? ", normals" : "")
-      << (inputs.velocity ? ", velocity" : "") << (inputs.time ? ", time" : "")
+      << (inputs.velocity ? ", velocity" : "") << (inputs.masks ? ", masks" : "") << (inputs.time ? ", time" : "")
       << (inputs.previousFrames ? ", previous frames (kept by the chain)" : "") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) {
     const PlanPass& p = passes[i];
@@ -355,6 +355,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
   plan.inputs.depth = program->needsScene[size_t(SceneBuffer::Depth)];
   plan.inputs.normals = program->needsScene[size_t(SceneBuffer::Normals)];
   plan.inputs.velocity = program->needsScene[size_t(SceneBuffer::Velocity)];
+  plan.inputs.masks = program->needsScene[size_t(SceneBuffer::Masks)];
 
   // 4. Targets: each value lives from its pass to its last reader; a target
   // is reused by a later value of the same description once free.
@@ -604,7 +605,7 @@ Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
   Program& program = *program_;
   if (!program.realised) POSTFX_TRY(realise(program));
   if (program.passthrough) return frame.color;
-  const TextureHandle scene[] = {frame.depth, frame.normals, frame.velocity};
+  const TextureHandle scene[] = {frame.depth, frame.normals, frame.velocity, frame.masks};
   for (size_t s = 0; s < std::size(scene); ++s)
     if (program.needsScene[s] && !scene[s])
       return makeError(ErrorCode::InvalidArgument, std::string("the chain reads ") + kSceneSources[s] +

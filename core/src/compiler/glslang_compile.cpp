@@ -125,7 +125,7 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
     return e;
   }
   out.reflection = std::move(reflection.value());
-  POSTFX_TRY(lintSpirv(out.spirv, source.stage, source.path));
+  POSTFX_TRY(lintSpirv(out.spirv, source.stage, source.path, options.effectInterface));
   if (options.optimize) POSTFX_TRY(optimizeSpirv(out.spirv, source.path));
   return out;
 }

@@ -20,6 +20,8 @@ Status optimizeSpirv(std::vector<uint32_t>& words, const std::string& path);
 // push constants, separate images/samplers, storage resources, descriptor sets
 // other than 0, bindings off the convention, fragment I/O the full-screen
 // vertex shader cannot feed.
-Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const std::string& path);
+// effectInterface: also the pass-interface checks (CompileOptions::effectInterface).
+Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const std::string& path,
+                 bool effectInterface = true);
 
 }  // namespace postfx

@@ -70,7 +70,8 @@ Result<ShaderReflection> reflectShader(const std::vector<uint32_t>& spirv) {
   }
 }
 
-Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const std::string& path) {
+Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const std::string& path,
+                 bool effectInterface) {
   try {
     spirv_cross::Compiler compiler(words);
     const auto r = compiler.get_shader_resources();
@@ -98,6 +99,7 @@ Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const st
         return bindingError(path, "cbuffer '" + ubo.name + "' must be at register(b0), space0");
     }
     for (const auto& ubo : r.uniform_buffers) {
+      if (!effectInterface) break;  // host shaders: matrices and arrays are theirs to lay out
       // Members must sit where std140 would put them too, or the GL GLSL path
       // (SPIRV-Cross) cannot express the block: vec2 on 8 bytes, vec3/vec4 on 16.
       const auto& type = compiler.get_type(ubo.base_type_id);
@@ -122,7 +124,7 @@ Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const st
         return bindingError(path, "texture '" + image.name + "' must be at register(t0) .. register(t" +
                                       std::to_string(kMaxTextureSlots - 1) + "), space0");
     }
-    if (stage == ShaderStage::Fragment) {
+    if (stage == ShaderStage::Fragment && effectInterface) {
       for (const auto& in : r.stage_inputs) {
         const auto& t = compiler.get_type(in.type_id);
         const uint32_t location = compiler.get_decoration(in.id, spv::DecorationLocation);

@@ -353,7 +353,7 @@ class Parser {
     }
     if (!root.contains("passes") || !root["passes"].is_array() || root["passes"].empty())
       return error(root.contains("passes") ? "/passes" : "", "an effect needs a non-empty 'passes' array");
-    std::set<std::string> known = {"input", "previous", "scene:depth", "scene:normals", "scene:velocity"};
+    std::set<std::string> known = {"input", "previous", "scene:depth", "scene:normals", "scene:velocity", "scene:masks"};
     for (const auto& r : e.resources) known.insert(r.name);
     for (size_t i = 0; i < root["passes"].size(); ++i) {
       const std::string pp = "/passes/" + std::to_string(i);
