@@ -13,24 +13,6 @@ const char* usage() {
          "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n";
 }
 
-Result<EffectArg> parseEffectArg(const std::string& text) {
-  EffectArg arg;
-  size_t start = 0;
-  size_t colon = text.find(':');
-  arg.name = text.substr(0, colon);
-  if (arg.name.empty()) return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': missing effect name");
-  while (colon != std::string::npos) {
-    start = colon + 1;
-    colon = text.find(':', start);
-    const std::string kv = text.substr(start, colon == std::string::npos ? std::string::npos : colon - start);
-    const size_t eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
-      return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': expected key=value, got '" + kv + "'");
-    arg.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-  }
-  return arg;
-}
-
 Result<Args> parseArgs(int argc, char** argv) {
   Args a;
   if (argc < 2) return makeError(ErrorCode::InvalidArgument, "missing command (apply, plan, list)");
@@ -57,7 +39,7 @@ Result<Args> parseArgs(int argc, char** argv) {
     } else if (arg == "--effect") {
       auto v = value("--effect");
       if (!v) return v.error();
-      auto e = parseEffectArg(*v);
+      auto e = support::parseEffectSpec(*v);
       if (!e) return e.error();
       a.effects.push_back(*e);
     } else if (arg == "--effects-dir") {

@@ -5,13 +5,11 @@
 #include <vector>
 
 #include "postfx/error.hpp"
+#include "postfx/support/effect_spec.hpp"
 
 namespace postfx::cli {
 
-struct EffectArg {
-  std::string name;                                        // name or .pfx path
-  std::vector<std::pair<std::string, std::string>> params;  // raw "key=value" pairs
-};
+using EffectArg = support::EffectSpec;
 
 struct Args {
   std::string command;  // "apply" | "plan" | "list" | "help"
@@ -26,8 +24,6 @@ struct Args {
   std::string inputFormat = "rgba8_srgb";  // plan: --input-format
 };
 
-// --effect NAME[:key=value[:key=value...]] (vector values: key=a,b,c)
-Result<EffectArg> parseEffectArg(const std::string& text);
 Result<Args> parseArgs(int argc, char** argv);
 const char* usage();
 

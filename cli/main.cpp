@@ -37,28 +37,6 @@ int list(Registry& registry) {
   return 0;
 }
 
-// Inserts the --effect list, parsing each key=value against the effect's own
-// parameter declarations.
-Status insertEffects(Chain& chain, Registry& registry, const std::vector<cli::EffectArg>& effects) {
-  for (const cli::EffectArg& e : effects) {
-    auto def = registry.load(e.name);
-    if (!def) return def.error();
-    ParamOverrides overrides;
-    for (const auto& [key, text] : e.params) {
-      const auto& params = (*def)->desc.params;
-      auto it = std::find_if(params.begin(), params.end(), [&](const ParamDesc& p) { return p.name == key; });
-      if (it == params.end())
-        return makeError(ErrorCode::UnknownParameter, "effect '" + e.name + "' has no parameter '" + key + "'");
-      auto v = parseParamText(*it, text);
-      if (!v) return v.error();
-      overrides.emplace_back(key, *v);
-    }
-    auto h = chain.insert(e.name, overrides);
-    if (!h) return h.error();
-  }
-  return okStatus();
-}
-
 int plan(const cli::Args& args, Registry& registry) {
   auto format = parseFormat(args.inputFormat);
   if (!format) return fail(makeError(ErrorCode::InvalidArgument, "--input-format '" + args.inputFormat + "' is not a format"));
@@ -68,7 +46,7 @@ int plan(const cli::Args& args, Registry& registry) {
   options.fuse = args.fuse;
   options.cull = args.cull;
   Chain chain((*headless)->device(), registry, options);
-  if (auto s = insertEffects(chain, registry, args.effects); !s) return fail(s.error());
+  if (auto s = support::insertEffectSpecs(chain, registry, args.effects); !s) return fail(s.error());
   auto p = chain.plan({args.width, args.height, *format});
   if (!p) return fail(p.error());
   std::cout << p->describe();
@@ -93,7 +71,7 @@ int apply(const cli::Args& args, Registry& registry) {
   options.outputFormat = outFormat;
   options.fuse = args.fuse;
   Chain chain(device, registry, options);
-  if (auto s = insertEffects(chain, registry, args.effects); !s) return fail(s.error());
+  if (auto s = support::insertEffectSpecs(chain, registry, args.effects); !s) return fail(s.error());
   auto input = device.createTexture({image->width, image->height, image->format});
   if (!input) return fail(input.error());
   if (auto s = device.upload(*input, image->bytes); !s) return fail(s.error());

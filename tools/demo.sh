@@ -1,13 +1,24 @@
 #!/usr/bin/env bash
-# The main job: set up, build, generate the default image, and run sepia (both
-# methods), monochrome, Canny, cartoon and a blur + bloom + tone-mapping chain
-# on it with both backends. Results: build/demo/.
+# The main job: set up, build, render the bundled glTF scene headless on both
+# backends through the default chain (demo/presets/default.chain: velocity
+# motion blur, depth of field, bloom, ACES tone mapping; the renderer draws
+# only the buffers that chain reads), then run the image effects on the
+# project's default image with the CLI. Results: build/demo/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${POSTFX_BUILD_DIR:-$root/build}
 bash "$root/tools/build.sh"
 out="$build/demo"
 mkdir -p "$out"
+for backend in vulkan gl; do
+  "$build/demo/postfx-demo" --headless --backend $backend --frames 8 --fps 10 --size 640x360 \
+    --preset "$root/demo/presets/default.chain" --out "$out/scene_$backend"
+done
+same=0; total=0
+for f in "$out"/scene_vulkan/frame_*.png; do
+  total=$((total + 1)); cmp -s "$f" "$out/scene_gl/$(basename "$f")" && same=$((same + 1))
+done
+echo "demo: scene frames in $out/scene_{vulkan,gl}/ (contact sheets: contact_sheet.png; $same of $total frames byte-identical between backends)"
 "$build/demo/postfx-default-image" "$out/default.png"
 postfx="$build/cli/postfx"
 for backend in vulkan gl; do
