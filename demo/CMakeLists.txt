@@ -70,9 +70,13 @@ target_link_libraries(postfx_demo_render PUBLIC postfx_demo_scene postfx::vulkan
 postfx_warnings(postfx_demo_render)
 
 # --- the application (app/) --------------------------------------------------------
-add_executable(postfx-demo app/main.cpp app/demo_args.cpp app/demo_session.cpp app/frame_files.cpp
-               app/headless_run.cpp app/windowed_run.cpp)
-target_link_libraries(postfx-demo PRIVATE postfx_demo_render postfx::support)
-target_compile_definitions(postfx-demo PRIVATE
+# Everything but main() is a library so the tests drive the same code.
+add_library(postfx_demo_app STATIC app/demo_args.cpp app/demo_session.cpp app/frame_files.cpp
+            app/headless_run.cpp app/windowed_run.cpp)
+target_link_libraries(postfx_demo_app PUBLIC postfx_demo_render postfx::support)
+target_compile_definitions(postfx_demo_app PRIVATE
   POSTFX_DEMO_BUNDLED_SCENE="${CMAKE_BINARY_DIR}/demo/scene/postfx_demo.gltf")
+postfx_warnings(postfx_demo_app)
+add_executable(postfx-demo app/main.cpp)
+target_link_libraries(postfx-demo PRIVATE postfx_demo_app)
 postfx_warnings(postfx-demo)

@@ -113,3 +113,25 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   postfx_warnings(postfx_steady_state_tests)
   gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "steady")
 endif()
+
+# --- The demo: scene renderer hosts, headless and windowed runs ----------------
+if(TARGET postfx_demo_app)
+  add_executable(postfx_demo_tests demo/demo_scene_test.cpp)
+  target_link_libraries(postfx_demo_tests PRIVATE postfx_demo_app GTest::gtest_main)
+  target_compile_definitions(postfx_demo_tests PRIVATE
+    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
+  if(TARGET postfx_demo_scene_files)
+    add_dependencies(postfx_demo_tests postfx_demo_scene_files)
+  endif()
+  postfx_warnings(postfx_demo_tests)
+  gtest_discover_tests(postfx_demo_tests TEST_PREFIX "demo." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "demo" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # The windowed mode under a private Xvfb, a few frames, validation on.
+  foreach(backend vulkan gl)
+    add_test(NAME demo.windowed_${backend}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/demo/run_windowed.sh $<TARGET_FILE:postfx-demo> ${backend}
+              --effect motion_blur_velocity --effect depth_of_field)
+    set_tests_properties(demo.windowed_${backend} PROPERTIES LABELS "demo" TIMEOUT 120
+      ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  endforeach()
+endif()
