@@ -50,6 +50,10 @@ endforeach()
 set(demo_scene_sources
   # scene/ (glTF loading + validation)
   # scene/ (animation, deformation, cameras, frame builder)
+  scene/animation.cpp
+  scene/deform.cpp
+  scene/camera.cpp
+  scene/frame_builder.cpp
 )
 add_library(postfx_demo_scene STATIC ${demo_scene_sources} render/scene_shaders.cpp render/cel_lookup.cpp
             ${scene_shader_sources})
