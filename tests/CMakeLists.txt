@@ -15,6 +15,19 @@ target_compile_definitions(postfx_unit_tests PRIVATE
 postfx_warnings(postfx_unit_tests)
 gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
 
+# --- Demo scene side (animation, deformation, cameras, frame builder): no GPU ---
+if(TARGET postfx_demo_scene)
+  add_executable(postfx_demo_anim_tests
+    demo/animation_test.cpp
+    demo/deform_test.cpp
+    demo/camera_test.cpp
+    demo/frame_builder_test.cpp
+  )
+  target_link_libraries(postfx_demo_anim_tests PRIVATE postfx_demo_scene GTest::gtest_main)
+  postfx_warnings(postfx_demo_anim_tests)
+  gtest_discover_tests(postfx_demo_anim_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
+endif()
+
 # --- core knows no graphics API ------------------------------------------------
 # Preprocesses every core source and public header with the include paths core
 # is built with and fails if any GL, Vulkan, EGL or OSMesa header is reached.
