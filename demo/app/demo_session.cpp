@@ -25,7 +25,9 @@ Result<std::unique_ptr<DemoSession>> DemoSession::create(const DemoArgs& args, D
   auto scene = loadGltf(args.scene.empty() ? bundledScenePath() : args.scene);
   if (!scene) return scene.error();
   s->scene_ = std::move(*scene);
-  s->builder_ = std::make_unique<FrameBuilder>(s->scene_);
+  auto builder = FrameBuilder::create(s->scene_);
+  if (!builder) return builder.error();
+  s->builder_ = std::make_unique<FrameBuilder>(std::move(*builder));
   POSTFX_TRY(backend.setScene(s->builder_->renderScene()));
 
   for (const auto& dir : args.searchPaths) s->registry_.addSearchPath(dir);
@@ -53,7 +55,7 @@ Status DemoSession::chainChanged() {
 
 Result<FrameResult> DemoSession::frame(double time, double dt) {
   FrameOptions options;
-  options.aspect = double(args_.width) / double(args_.height);
+  options.aspect = float(args_.width) / float(args_.height);
   options.stillScene = args_.stillScene;
   options.stillCamera = args_.stillCamera;
   options.shading.mode = args_.shading;

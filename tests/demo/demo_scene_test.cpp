@@ -59,7 +59,10 @@ const Scene& bundledScene() {
 Rendered render(DemoBackend& backend, const Scene& scene, double time, double dt, const FrameOptions& options,
                 const BufferSet& buffers, Chain& chain) {
   Rendered r;
-  FrameBuilder builder(scene);
+  auto made = FrameBuilder::create(scene);
+  EXPECT_TRUE(made.ok()) << (made.ok() ? "" : made.error().describe());
+  if (!made.ok()) return r;
+  FrameBuilder& builder = *made;
   EXPECT_TRUE(backend.setScene(builder.renderScene()).ok());
   builder.frame(time, dt, options, r.frame);
   auto result = backend.frame(r.frame, buffers, kW, kH, chain, time, dt);
@@ -77,7 +80,7 @@ Rendered render(DemoBackend& backend, const Scene& scene, double time, double dt
 
 FrameOptions optionsFor(bool stillScene, bool stillCamera) {
   FrameOptions o;
-  o.aspect = double(kW) / double(kH);
+  o.aspect = float(kW) / float(kH);
   o.stillScene = stillScene;
   o.stillCamera = stillCamera;
   return o;
@@ -233,7 +236,9 @@ TEST_P(DemoSceneTest, RendersOnlyTheBuffersTheChainAsksFor) {
       {"edges_depth_normal", {"color", "depth", "normals", "zbuffer"}},
       {"heat_shimmer:mask=scene", {"color", "masks", "zbuffer"}},
   };
-  FrameBuilder builder(bundledScene());
+  auto made = FrameBuilder::create(bundledScene());
+  ASSERT_TRUE(made.ok()) << made.error().describe();
+  FrameBuilder& builder = *made;
   ASSERT_TRUE(backend_->setScene(builder.renderScene()).ok());
   FrameDesc frame;
   builder.frame(1.0, 1.0 / 30.0, optionsFor(false, false), frame);
