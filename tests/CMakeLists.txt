@@ -113,3 +113,17 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   postfx_warnings(postfx_steady_state_tests)
   gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "steady")
 endif()
+
+# --- The demo's bundled scene (no GPU) -----------------------------------------
+if(TARGET postfx_demo_scene)
+  add_executable(postfx_demo_scene_gen_tests demo/scene_gen_test.cpp)
+  target_link_libraries(postfx_demo_scene_gen_tests PRIVATE postfx_demo_scene_gen TinyGLTF::TinyGLTF glm::glm
+                        GTest::gtest_main)
+  target_compile_definitions(postfx_demo_scene_gen_tests PRIVATE
+    POSTFX_DEMO_SCENE_DIR="${POSTFX_DEMO_SCENE_DIR}"
+    POSTFX_DEMO_SCENE_GEN="$<TARGET_FILE:postfx-demo-scene-gen>"
+    POSTFX_SCENE_GEN_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/scene_gen_work")
+  add_dependencies(postfx_demo_scene_gen_tests postfx_demo_scene_files postfx-demo-scene-gen)
+  postfx_warnings(postfx_demo_scene_gen_tests)
+  gtest_discover_tests(postfx_demo_scene_gen_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
+endif()
