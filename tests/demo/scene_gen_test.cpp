@@ -34,6 +34,14 @@ std::vector<uint8_t> readBytes(const fs::path& path) {
 
 std::vector<uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}; }
 
+// Byte equality, reported as sizes and the first differing offset.
+::testing::AssertionResult sameBytes(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  if (a == b) return ::testing::AssertionSuccess();
+  const auto diff = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+  return ::testing::AssertionFailure() << "sizes " << a.size() << " and " << b.size() << ", first difference at byte "
+                                       << (diff.first - a.begin());
+}
+
 // Runs the generator; returns its exit status, its stderr in `stderrText`.
 int runGenerator(const std::string& args, std::string& stderrText) {
   const fs::path work = POSTFX_SCENE_GEN_WORK_DIR;
@@ -101,9 +109,9 @@ class BundledScene : public ::testing::Test {
 TEST(BundledSceneFiles, BuildTimeFilesEqualAnInMemoryBuild) {
   const fs::path dir = POSTFX_DEMO_SCENE_DIR;
   const auto files = postfx::demo::scene_gen::buildBundledScene();
-  EXPECT_EQ(readBytes(dir / spec::kGltfFile), bytesOf(files.gltf));
-  EXPECT_EQ(readBytes(dir / spec::kBinFile), files.bin);
-  EXPECT_EQ(readBytes(dir / spec::kGlbFile), files.glb);
+  EXPECT_TRUE(sameBytes(readBytes(dir / spec::kGltfFile), bytesOf(files.gltf))) << spec::kGltfFile;
+  EXPECT_TRUE(sameBytes(readBytes(dir / spec::kBinFile), files.bin)) << spec::kBinFile;
+  EXPECT_TRUE(sameBytes(readBytes(dir / spec::kGlbFile), files.glb)) << spec::kGlbFile;
   // "Keep the scene small": a few thousand triangles.
   std::printf("bundled scene: %zu triangles, .bin %zu bytes, .glb %zu bytes\n", files.triangleCount,
               files.bin.size(), files.glb.size());
@@ -121,8 +129,8 @@ TEST(BundledSceneFiles, TwoGeneratorRunsWriteIdenticalBytes) {
   for (const char* name : {spec::kGltfFile, spec::kBinFile, spec::kGlbFile}) {
     const std::vector<uint8_t> a = readBytes(work / "run_a" / name), b = readBytes(work / "run_b" / name);
     EXPECT_FALSE(a.empty()) << name;
-    EXPECT_EQ(a, b) << name << " differs between two runs";
-    EXPECT_EQ(a, readBytes(fs::path(POSTFX_DEMO_SCENE_DIR) / name)) << name << " differs from the build's";
+    EXPECT_TRUE(sameBytes(a, b)) << name << " differs between two runs";
+    EXPECT_TRUE(sameBytes(a, readBytes(fs::path(POSTFX_DEMO_SCENE_DIR) / name))) << name << " differs from the build's";
   }
 }
 
@@ -148,14 +156,45 @@ TEST(BundledSceneFiles, GltfAndGlbLoadWithoutErrorsOrWarningsAndAgree) {
   EXPECT_EQ(warn, "");
   ASSERT_EQ(gltf.buffers.size(), 1u);
   ASSERT_EQ(glb.buffers.size(), 1u);
-  EXPECT_EQ(gltf.buffers[0].data, glb.buffers[0].data);
+  EXPECT_TRUE(sameBytes(gltf.buffers[0].data, glb.buffers[0].data));
   EXPECT_EQ(gltf.nodes.size(), glb.nodes.size());
   EXPECT_EQ(gltf.accessors.size(), glb.accessors.size());
   EXPECT_EQ(gltf.animations.at(0).channels.size(), glb.animations.at(0).channels.size());
   ASSERT_EQ(gltf.images.size(), 1u);
   EXPECT_EQ(gltf.images[0].width, int(spec::kGroundTextureSize));  // the embedded PNG decodes
   EXPECT_EQ(gltf.images[0].height, int(spec::kGroundTextureSize));
-  EXPECT_EQ(gltf.images[0].image, glb.images.at(0).image);
+  EXPECT_TRUE(sameBytes(gltf.images[0].image, glb.images.at(0).image));
+}
+
+// The GLB container by hand (tinygltf accepts some malformed ones): header,
+// a JSON chunk padded with spaces, a BIN chunk holding the .bin's bytes padded
+// with zeros, lengths multiples of 4 adding up to the file size.
+TEST(BundledSceneFiles, GlbContainerIsWellFormed) {
+  const std::vector<uint8_t> glb = readBytes(fs::path(POSTFX_DEMO_SCENE_DIR) / spec::kGlbFile);
+  const std::vector<uint8_t> bin = readBytes(fs::path(POSTFX_DEMO_SCENE_DIR) / spec::kBinFile);
+  auto u32 = [&](size_t at) {
+    uint32_t v = 0;
+    std::memcpy(&v, glb.data() + at, 4);  // little-endian host, as GLB is
+    return v;
+  };
+  ASSERT_GE(glb.size(), 28u);
+  EXPECT_EQ(u32(0), 0x46546C67u);  // "glTF"
+  EXPECT_EQ(u32(4), 2u);
+  EXPECT_EQ(u32(8), glb.size());
+  const uint32_t jsonLength = u32(12);
+  EXPECT_EQ(jsonLength % 4, 0u);
+  EXPECT_EQ(u32(16), 0x4E4F534Au);  // "JSON"
+  ASSERT_LE(20u + jsonLength + 8u, glb.size());
+  const uint8_t last = glb[20 + jsonLength - 1];
+  EXPECT_TRUE(last == '}' || last == ' ');
+  const size_t binAt = 20 + jsonLength;
+  const uint32_t binLength = u32(binAt);
+  EXPECT_EQ(binLength % 4, 0u);
+  EXPECT_EQ(u32(binAt + 4), 0x004E4942u);  // "BIN\0"
+  EXPECT_EQ(binAt + 8 + binLength, glb.size());
+  ASSERT_GE(binLength, bin.size());
+  EXPECT_LT(binLength - bin.size(), 4u);
+  EXPECT_TRUE(sameBytes(std::vector<uint8_t>(glb.begin() + long(binAt + 8), glb.begin() + long(binAt + 8 + bin.size())), bin));
 }
 
 TEST_F(BundledScene, EveryNamedNodeExistsOnceWithItsMeshOrCamera) {
