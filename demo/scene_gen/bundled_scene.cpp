@@ -217,8 +217,9 @@ int addCamera(GltfWriter& w, AnimationBuilder& anim) {
 int addGroundTexture(GltfWriter& w) {
   const uint32_t size = uint32_t(spec::kGroundTextureSize);
   const int image = w.addImage(encodePng(size, size, makeBrickAlbedo(size)), "image/png", "ground_bricks");
-  const int sampler = w.append("samplers", Json{{"magFilter", 9729}, {"minFilter", 9987},  // LINEAR, LINEAR_MIPMAP_LINEAR
-                                                {"wrapS", 10497}, {"wrapT", 10497}});       // REPEAT
+  // LINEAR magnification, LINEAR_MIPMAP_LINEAR minification, REPEAT both ways.
+  const int sampler = w.append("samplers", Json{{"magFilter", 9729}, {"minFilter", 9987},
+                                                {"wrapS", 10497}, {"wrapT", 10497}});
   return w.append("textures", Json{{"sampler", sampler}, {"source", image}});
 }
 
@@ -226,7 +227,8 @@ int addGroundTexture(GltfWriter& w) {
 // lamp (STEP scale).
 void addMovers(GltfWriter& w, std::vector<int>& roots, size_t& tris, AnimationBuilder& anim) {
   const float s = float(spec::kMoverSize);
-  const int mover = addMeshNode(w, spec::kMover, makeBox({s, s, s}), {.name = "mover", .baseColor = {0.8, 0.15, 0.1, 1.0}, .roughness = 0.5},
+  const int mover = addMeshNode(w, spec::kMover, makeBox({s, s, s}),
+                                {.name = "mover", .baseColor = {0.8, 0.15, 0.1, 1.0}, .roughness = 0.5},
                                 spec::kMoverStart, tris);
   std::vector<float> moverKeys;
   pushVec3(moverKeys, spec::kMoverStart);
@@ -237,7 +239,8 @@ void addMovers(GltfWriter& w, std::vector<int>& roots, size_t& tris, AnimationBu
   const float stem = float(spec::kSpinnerStemLength);
   MeshData spinnerMesh = makeBox({bar, t, t});
   appendTransformed(spinnerMesh, makeBox({t, t, stem}, {0.0f, 0.0f, 0.5f * (t + stem)}), glm::mat4(1.0f));
-  const int spinner = addMeshNode(w, spec::kSpinner, spinnerMesh, {.name = "spinner", .baseColor = {0.15, 0.35, 0.85, 1.0}},
+  const int spinner = addMeshNode(w, spec::kSpinner, spinnerMesh,
+                                  {.name = "spinner", .baseColor = {0.15, 0.35, 0.85, 1.0}},
                                   spec::kSpinnerPosition, tris);
   std::vector<float> spinTimes, spinKeys;
   for (size_t k = 0; k < spec::kSpinKeyCount; ++k) {

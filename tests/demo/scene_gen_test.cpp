@@ -46,7 +46,9 @@ std::vector<uint8_t> bytesOf(const std::string& s) { return {s.begin(), s.end()}
 int runGenerator(const std::string& args, std::string& stderrText) {
   const fs::path work = POSTFX_SCENE_GEN_WORK_DIR;
   fs::create_directories(work);
-  const fs::path errFile = work / "stderr.txt";
+  // One file per test: ctest may run the tests of this binary in parallel.
+  const fs::path errFile =
+      work / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".stderr");
   const std::string command = std::string("\"") + POSTFX_DEMO_SCENE_GEN + "\" " + args + " 2> \"" +
                               errFile.string() + "\"";
   const int status = std::system(command.c_str());
@@ -82,7 +84,8 @@ int nodeNamed(const tinygltf::Model& m, const std::string& name) {
 }
 
 // The sampler animating (node, path) in the one animation; nullptr if none.
-const tinygltf::AnimationSampler* samplerFor(const tinygltf::Model& m, const std::string& node, const std::string& path) {
+const tinygltf::AnimationSampler* samplerFor(const tinygltf::Model& m, const std::string& node,
+                                            const std::string& path) {
   const int n = nodeNamed(m, node);
   for (const tinygltf::AnimationChannel& c : m.animations.at(0).channels)
     if (c.target_node == n && c.target_path == path) return &m.animations[0].samplers.at(size_t(c.sampler));
@@ -194,7 +197,8 @@ TEST(BundledSceneFiles, GlbContainerIsWellFormed) {
   EXPECT_EQ(binAt + 8 + binLength, glb.size());
   ASSERT_GE(binLength, bin.size());
   EXPECT_LT(binLength - bin.size(), 4u);
-  EXPECT_TRUE(sameBytes(std::vector<uint8_t>(glb.begin() + long(binAt + 8), glb.begin() + long(binAt + 8 + bin.size())), bin));
+  const auto binStart = glb.begin() + long(binAt + 8);
+  EXPECT_TRUE(sameBytes(std::vector<uint8_t>(binStart, binStart + long(bin.size())), bin));
 }
 
 TEST_F(BundledScene, EveryNamedNodeExistsOnceWithItsMeshOrCamera) {
@@ -358,7 +362,8 @@ TEST_F(BundledScene, TentacleSkinIsWellFormed) {
   for (size_t j = 0; j < skin.joints.size(); ++j) {
     glm::mat4 inverseBind;
     std::memcpy(&inverseBind[0][0], &ibm[j * 16], 64);
-    const glm::mat4 bind = glm::translate(glm::mat4(1.0f), rig + glm::vec3(0.0f, float(j * spec::kTentacleBoneLength), 0.0f));
+    const glm::vec3 joint = rig + glm::vec3(0.0f, float(double(j) * spec::kTentacleBoneLength), 0.0f);
+    const glm::mat4 bind = glm::translate(glm::mat4(1.0f), joint);
     const glm::mat4 product = bind * inverseBind;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r) EXPECT_NEAR(product[c][r], c == r ? 1.0f : 0.0f, 1e-6f) << "joint " << j;
@@ -385,7 +390,8 @@ TEST_F(BundledScene, BlobMorphTargetsAreWellFormed) {
     const std::vector<float> d = floats(model_, prim.targets[t].at("POSITION"));
     const glm::dvec3 scale = t == 0 ? glm::dvec3(1, 1 + spec::kBlobStretchY, 1)
                                     : glm::dvec3(1 + spec::kBlobBulgeXZ, 1, 1 + spec::kBlobBulgeXZ);
-    for (size_t i = 0; i < base.size(); ++i) worst = std::max(worst, std::abs(d[i] - base[i] * (scale[int(i % 3)] - 1)));
+    for (size_t i = 0; i < base.size(); ++i)
+      worst = std::max(worst, std::abs(d[i] - base[i] * (scale[int(i % 3)] - 1)));
   }
   std::printf("blob: worst target displacement error %.3g m\n", worst);
   EXPECT_LT(worst, 1e-6);
@@ -439,7 +445,9 @@ TEST_F(BundledScene, TrianglesFaceTheirNormals) {
       const tinygltf::BufferView& iv = model_.bufferViews[size_t(ia.bufferView)];
       std::vector<uint16_t> idx(ia.count);
       std::memcpy(idx.data(), model_.buffers[0].data.data() + iv.byteOffset + ia.byteOffset, idx.size() * 2);
-      auto at = [](const std::vector<float>& a, uint16_t i) { return glm::vec3(a[i * 3u], a[i * 3u + 1], a[i * 3u + 2]); };
+      auto at = [](const std::vector<float>& a, uint16_t i) {
+        return glm::vec3(a[i * 3u], a[i * 3u + 1], a[i * 3u + 2]);
+      };
       for (size_t t = 0; t + 2 < idx.size(); t += 3) {
         ASSERT_LT(size_t(std::max({idx[t], idx[t + 1], idx[t + 2]})) * 3, p.size()) << mesh.name;
         const glm::vec3 face = glm::cross(at(p, idx[t + 1]) - at(p, idx[t]), at(p, idx[t + 2]) - at(p, idx[t]));
