@@ -106,7 +106,8 @@ add_library(postfx_demo_app STATIC app/demo_args.cpp app/demo_session.cpp app/fr
             app/headless_run.cpp app/windowed_run.cpp)
 target_link_libraries(postfx_demo_app PUBLIC postfx_demo_render postfx::support)
 target_compile_definitions(postfx_demo_app PRIVATE
-  POSTFX_DEMO_BUNDLED_SCENE="${CMAKE_BINARY_DIR}/demo/scene/postfx_demo.gltf")
+  POSTFX_DEMO_BUNDLED_SCENE="${POSTFX_DEMO_SCENE_DIR}/postfx_demo.gltf")
+add_dependencies(postfx_demo_app postfx_demo_scene_files)
 postfx_warnings(postfx_demo_app)
 add_executable(postfx-demo app/main.cpp)
 target_link_libraries(postfx-demo PRIVATE postfx_demo_app)

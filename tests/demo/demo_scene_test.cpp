@@ -24,8 +24,11 @@
 namespace fs = std::filesystem;
 using namespace postfx;
 using namespace postfx::demo;
+namespace spec = postfx::demo::bundled;
 
 namespace {
+
+glm::dvec3 toVec(const spec::Vec3& v) { return {v[0], v[1], v[2]}; }
 
 constexpr uint32_t kW = 160, kH = 96;
 
@@ -130,8 +133,11 @@ TEST_P(DemoSceneTest, VelocityMatchesAnalyticMotion) {
   Rendered r = render(*backend_, bundledScene(), t, dt, optionsFor(false, true), all, chain);
   ASSERT_EQ(r.velocity.size(), size_t(kW) * kH * 4);
   const glm::dmat4 viewProj = glm::dmat4(r.frame.proj) * glm::dmat4(r.frame.view);
-  const glm::dvec3 moverNow = spec::moverTranslation(t);
-  const glm::dvec3 spinnerCentre = spec::kSpinnerPosition;
+  const glm::dvec3 moverNow = toVec(spec::kMoverStart) + glm::dvec3(spec::kMoverSpeed * t, 0.0, 0.0);
+  const glm::dvec3 spinnerCentre = toVec(spec::kSpinnerPosition);
+  const double spinnerRadius = std::sqrt(std::pow(spec::kSpinnerBarLength / 2, 2) +
+                                         std::pow(spec::kSpinnerStemLength, 2) +
+                                         std::pow(spec::kSpinnerThickness, 2));
   size_t mover = 0, spinner = 0;
   double worst = 0.0, worstRatio = 0.0;
   for (uint32_t y = 0; y < kH; ++y)
@@ -142,11 +148,11 @@ TEST_P(DemoSceneTest, VelocityMatchesAnalyticMotion) {
       const glm::dvec3 p = worldAt(r.frame, x, y, d);
       glm::dvec3 prev;
       const glm::dvec3 m = glm::abs(p - moverNow);
-      const double half = spec::kMoverHalfSize + 1e-3;
+      const double half = spec::kMoverSize / 2 + 1e-3;
       if (m.x <= half && m.y <= half && m.z <= half) {
         prev = p - glm::dvec3(spec::kMoverSpeed * dt, 0.0, 0.0);
         ++mover;
-      } else if (glm::length(p - spinnerCentre) <= spec::kSpinnerRadius + 1e-3) {
+      } else if (glm::length(p - spinnerCentre) <= spinnerRadius + 1e-3) {
         const double a = -spec::kSpinRate * dt;  // rotate back by one frame about +Y
         const glm::dvec3 q = p - spinnerCentre;
         prev = spinnerCentre + glm::dvec3(std::cos(a) * q.x + std::sin(a) * q.z, q.y,
@@ -206,9 +212,7 @@ TEST_P(DemoSceneTest, DepthPutsGroundPixelsOnTheGround) {
         continue;
       }
       const glm::dvec3 p = worldAt(r.frame, x, y, d);
-      if (std::abs(p.y) > 0.05 || std::abs(p.x) > spec::kGroundHalfSize * 0.9 ||
-          std::abs(p.z) > spec::kGroundHalfSize * 0.9)
-        continue;  // not the ground (objects stand on it)
+      if (std::abs(p.y) > 0.02) continue;  // not the ground (objects stand on it; the hot plate is 0.05 high)
       // a ground pixel: the normal points up in world space
       const glm::dvec3 nv(n[0], n[1], n[2]);
       const glm::dvec3 nw = glm::transpose(glm::dmat3(r.frame.view)) * nv;
