@@ -60,6 +60,13 @@ postfx_warnings(postfx_demo_scene)
 # --- the hosts: one DemoBackend per graphics API ----------------------------------
 set(demo_vulkan_sources
   # render/vulkan/
+  render/vulkan/vk_context.cpp
+  render/vulkan/vk_resources.cpp
+  render/vulkan/vk_draw_uniforms.cpp
+  render/vulkan/vk_scene_pass.cpp
+  render/vulkan/vk_scene_data.cpp
+  render/vulkan/vk_swapchain.cpp
+  render/vulkan/vk_backend.cpp
 )
 set(demo_gl_sources
   # render/gl/

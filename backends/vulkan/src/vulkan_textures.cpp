@@ -225,6 +225,15 @@ void VulkanDevice::destroyTexture(TextureHandle texture) {
   s.retire(g);  // deferred while recorded work may use it
 }
 
+Result<VkImage> VulkanDevice::nativeImage(TextureHandle texture) const {
+  const TextureRec* t = s_->findTexture(texture);
+  if (t == nullptr) {
+    return makeError(ErrorCode::InvalidHandle,
+                     "nativeImage: " + detail::textureName(texture) + " is not a live texture of this device");
+  }
+  return t->image;
+}
+
 Result<TextureDesc> VulkanDevice::describe(TextureHandle texture) const {
   const TextureRec* t = s_->findTexture(texture);
   if (t == nullptr) {

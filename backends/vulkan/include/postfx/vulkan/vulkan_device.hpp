@@ -152,6 +152,18 @@ class VulkanDevice final : public postfx::Device {
   // framebuffer of it, never the VkImage.
   Result<TextureHandle> importImage(const ImportedImage& image);
 
+  // The VkImage behind a live texture (created by postfx or imported), so the
+  // host can read it in its own command buffer, e.g. blit a chain's output to
+  // a swapchain image. Contract: postfx owns it (the host never destroys it,
+  // nor changes its layout for good); it is valid until destroyTexture(), and
+  // for a chain's output until the chain's next apply/insert/remove; between
+  // postfx calls it is in SHADER_READ_ONLY_OPTIMAL. The host may read it in a
+  // command buffer after endFrame() (or after postfx's own submission), with
+  // a barrier from SHADER_READ_ONLY_OPTIMAL / COLOR_ATTACHMENT_OUTPUT writes
+  // to its own use, and must return it to SHADER_READ_ONLY_OPTIMAL in that
+  // same command buffer. Errors: InvalidHandle for a handle that is not live.
+  Result<VkImage> nativeImage(TextureHandle texture) const;
+
   // Validation-layer / debug-utils messages of severity WARNING or ERROR
   // captured so far, one line each (headless mode; empty in host mode unless
   // the host forwards its messages through recordDebugMessage).
