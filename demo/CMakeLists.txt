@@ -17,18 +17,34 @@ set(scene_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${scene_gen_dir})
 set(scene_hlsl ${CMAKE_CURRENT_SOURCE_DIR}/shaders/scene.hlsl)
 set(scene_shader_sources)
-add_custom_command(
-  OUTPUT ${scene_gen_dir}/scene_vs.cpp
-  COMMAND postfx-shaderc host-vertex ${scene_hlsl}\#VSMain postfx::demo::shaders::sceneVertex
-          ${scene_gen_dir}/scene_vs.cpp ${scene_gen_dir}/scene_vs.cpp.d ${PROJECT_SOURCE_DIR}/shaders_src/include
-  DEPENDS postfx-shaderc ${scene_hlsl}
-  DEPFILE ${scene_gen_dir}/scene_vs.cpp.d
-  COMMENT "postfx-shaderc: scene vertex shader")
-list(APPEND scene_shader_sources ${scene_gen_dir}/scene_vs.cpp)
+# Two vertex variants: with the previous-frame clip positions velocity reads
+# (sceneVertex) and without them (sceneVertexNoVelocity).
+foreach(vs_variant IN ITEMS "sceneVertex;scene_vs;PFX_VELOCITY_SLOT=1" "sceneVertexNoVelocity;scene_vs_nv;")
+  list(GET vs_variant 0 vs_symbol)
+  list(GET vs_variant 1 vs_file)
+  list(LENGTH vs_variant vs_parts)
+  set(vs_defines "")
+  if(vs_parts GREATER 2)
+    list(GET vs_variant 2 vs_defines)
+  endif()
+  set(out ${scene_gen_dir}/${vs_file}.cpp)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND postfx-shaderc host-vertex ${scene_hlsl}\#VSMain postfx::demo::shaders::${vs_symbol}
+            ${out} ${out}.d ${PROJECT_SOURCE_DIR}/shaders_src/include ${vs_defines}
+    DEPENDS postfx-shaderc ${scene_hlsl}
+    DEPFILE ${out}.d
+    COMMENT "postfx-shaderc: scene vertex shader ${vs_symbol}"
+    VERBATIM)
+  list(APPEND scene_shader_sources ${out})
+endforeach()
+# ZIP_LISTS takes list variables' names (not values).
+set(scene_buffer_bits 1 2 4 8)
+set(scene_buffer_names DEPTH NORMALS VELOCITY MASKS)
 foreach(variant RANGE 15)
   set(defines "")
   set(slot 1)
-  foreach(bit name IN ZIP_LISTS "1;2;4;8" "DEPTH;NORMALS;VELOCITY;MASKS")
+  foreach(bit name IN ZIP_LISTS scene_buffer_bits scene_buffer_names)
     math(EXPR has "${variant} & ${bit}")
     if(has)
       string(APPEND defines "PFX_${name}_SLOT=${slot};")
@@ -42,7 +58,8 @@ foreach(variant RANGE 15)
             ${out} ${out}.d ${PROJECT_SOURCE_DIR}/shaders_src/include "${defines}"
     DEPENDS postfx-shaderc ${scene_hlsl}
     DEPFILE ${out}.d
-    COMMENT "postfx-shaderc: scene fragment shader variant ${variant}")
+    COMMENT "postfx-shaderc: scene fragment shader variant ${variant}"
+    VERBATIM)  # the defines' semicolons must reach the tool as one argument
   list(APPEND scene_shader_sources ${out})
 endforeach()
 

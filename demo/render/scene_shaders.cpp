@@ -3,6 +3,7 @@
 namespace postfx::demo {
 namespace shaders {
 std::span<const uint32_t> sceneVertex();
+std::span<const uint32_t> sceneVertexNoVelocity();
 // Generated: sceneFragment0 .. sceneFragment15, bit 0 depth, 1 normals, 2 velocity, 3 masks.
 #define POSTFX_SCENE_VARIANT(n) std::span<const uint32_t> sceneFragment##n();
 POSTFX_SCENE_VARIANT(0) POSTFX_SCENE_VARIANT(1) POSTFX_SCENE_VARIANT(2) POSTFX_SCENE_VARIANT(3)
@@ -13,6 +14,10 @@ POSTFX_SCENE_VARIANT(12) POSTFX_SCENE_VARIANT(13) POSTFX_SCENE_VARIANT(14) POSTF
 }  // namespace shaders
 
 std::span<const uint32_t> sceneVertexShader() { return shaders::sceneVertex(); }
+
+std::span<const uint32_t> sceneVertexShader(const BufferSet& buffers) {
+  return buffers.velocity ? shaders::sceneVertex() : shaders::sceneVertexNoVelocity();
+}
 
 std::span<const uint32_t> sceneFragmentShader(const BufferSet& b) {
   using Fn = std::span<const uint32_t> (*)();

@@ -10,7 +10,13 @@
 
 namespace postfx::demo {
 
-std::span<const uint32_t> sceneVertexShader();    // entry "VSMain"
+// Entry "VSMain", writing every varying (including the previous-frame clip
+// position that only velocity reads): links with every fragment variant.
+std::span<const uint32_t> sceneVertexShader();
+// Entry "VSMain" writing exactly what sceneFragmentShader(buffers) reads (no
+// previous-frame clip position without velocity), so a validation layer sees
+// no unconsumed output.
+std::span<const uint32_t> sceneVertexShader(const BufferSet& buffers);
 // Entry "PSMain"; outputs: colour at location 0, then each buffer in
 // `buffers` in the order depth, normals, velocity, masks.
 std::span<const uint32_t> sceneFragmentShader(const BufferSet& buffers);

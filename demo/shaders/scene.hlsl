@@ -63,8 +63,12 @@ struct VSOut {
   [[vk::location(0)]] float3 view_pos : TEXCOORD0;
   [[vk::location(1)]] float3 view_normal : TEXCOORD1;
   [[vk::location(2)]] float2 uv : TEXCOORD2;
+#ifdef PFX_VELOCITY_SLOT
+  // Only where velocity is drawn: the vertex stage is compiled with and
+  // without them, so no stage writes what the next does not read.
   [[vk::location(3)]] float4 clip_now : TEXCOORD3;
   [[vk::location(4)]] float4 clip_prev : TEXCOORD4;
+#endif
 };
 
 VSOut VSMain(VSIn v) {
@@ -72,8 +76,10 @@ VSOut VSMain(VSIn v) {
   const float4 world = mul(model, float4(v.position, 1.0));
   const float4 prev_world = mul(prev_model, float4(v.prev_position, 1.0));
   o.position = mul(view_proj, world);
+#ifdef PFX_VELOCITY_SLOT
   o.clip_now = o.position;
   o.clip_prev = mul(prev_view_proj, prev_world);
+#endif
   o.view_pos = mul(view, world).xyz;
   // Normals: model's upper 3x3 (the renderers refuse nothing here; a
   // non-uniform scale tilts normals slightly, as in most engines' fast path).

@@ -57,9 +57,6 @@ Result<std::unique_ptr<ScenePass>> ScenePass::create(Context& ctx) {
   pl.setLayoutCount = 1;
   pl.pSetLayouts = &p->setLayout_;
   DEMO_VK_CHECK(vkCreatePipelineLayout(ctx.device, &pl, nullptr, &p->layout_), "the scene pipeline layout");
-  auto vs = p->module(sceneVertexShader(), "the scene vertex shader");
-  if (!vs) return vs.error();
-  p->vertex_ = *vs;
   return p;
 }
 
@@ -72,7 +69,6 @@ ScenePass::~ScenePass() {
       if (pipe) vkDestroyPipeline(d, pipe, nullptr);
   for (VkRenderPass rp : passes_)
     if (rp) vkDestroyRenderPass(d, rp, nullptr);
-  if (vertex_) vkDestroyShaderModule(d, vertex_, nullptr);
   if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
   if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
 }
@@ -233,24 +229,31 @@ Result<VkPipeline> ScenePass::pipeline(bool doubleSided) {
   if (cached) return cached;
   auto rp = renderPass(set_);
   if (!rp) return rp.error();
+  auto vs = module(sceneVertexShader(set_), "a scene vertex shader variant");
+  if (!vs) return vs.error();
   auto fs = module(sceneFragmentShader(set_), "a scene fragment shader variant");
-  if (!fs) return fs.error();
+  if (!fs) {
+    vkDestroyShaderModule(ctx_.device, *vs, nullptr);
+    return fs.error();
+  }
   VkPipelineShaderStageCreateInfo stages[2] = {};
-  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vertex_,
+  stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, *vs,
                "VSMain", nullptr};
   stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, *fs,
                "PSMain", nullptr};
   const VkVertexInputBindingDescription binding{0, sizeof(SceneVertex), VK_VERTEX_INPUT_RATE_VERTEX};
-  const VkVertexInputAttributeDescription attrs[4] = {
+  // Location 1 (the previous position) only feeds velocity: the vertex
+  // variant without velocity does not read it, so it is not bound there.
+  const VkVertexInputAttributeDescription all[4] = {
       {0, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(SceneVertex, position))},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(SceneVertex, prevPosition))},
       {2, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(SceneVertex, normal))},
-      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(SceneVertex, uv))}};
+      {3, 0, VK_FORMAT_R32G32_SFLOAT, uint32_t(offsetof(SceneVertex, uv))},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, uint32_t(offsetof(SceneVertex, prevPosition))}};
   VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
   vi.vertexBindingDescriptionCount = 1;
   vi.pVertexBindingDescriptions = &binding;
-  vi.vertexAttributeDescriptionCount = 4;
-  vi.pVertexAttributeDescriptions = attrs;
+  vi.vertexAttributeDescriptionCount = set_.velocity ? 4 : 3;
+  vi.pVertexAttributeDescriptions = all;
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -297,6 +300,7 @@ Result<VkPipeline> ScenePass::pipeline(bool doubleSided) {
   gi.renderPass = *rp;
   gi.subpass = 0;
   const VkResult r = vkCreateGraphicsPipelines(ctx_.device, VK_NULL_HANDLE, 1, &gi, nullptr, &cached);
+  vkDestroyShaderModule(ctx_.device, *vs, nullptr);
   vkDestroyShaderModule(ctx_.device, *fs, nullptr);
   if (r != VK_SUCCESS) {
     cached = VK_NULL_HANDLE;

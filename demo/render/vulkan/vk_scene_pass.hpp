@@ -1,7 +1,8 @@
 // The scene pass: one classic VkRenderPass per BufferSet (colour, then the
 // set's buffers in attachmentSlots() order, then a D32_SFLOAT z-buffer), the
 // attachment images and framebuffer of the current size and set, and one
-// graphics pipeline per (BufferSet variant, culling) — all created lazily and
+// graphics pipeline per (BufferSet variant, culling; the vertex variant
+// matching the fragment one) — all created lazily and
 // cached, so a steady-state frame creates nothing.
 //
 // Fixed-function state (the GL renderer must match it exactly, the two must
@@ -88,7 +89,6 @@ class ScenePass {
   Context& ctx_;
   VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkShaderModule vertex_ = VK_NULL_HANDLE;
   std::array<VkRenderPass, 16> passes_{};          // by variant index
   std::array<std::array<VkPipeline, 2>, 16> pipelines_{};  // [variant][doubleSided]
 
