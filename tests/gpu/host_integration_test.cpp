@@ -545,6 +545,97 @@ TEST(HostIntegration, vulkan_hostRecordedFrames) {
   EXPECT_TRUE(host.messages.lines.empty()) << listMessages(host.messages.lines);
 }
 
+// nativeImage: the VkImage behind a chain's output, read by the host in its
+// own command buffer right after endFrame (a barrier from the chain's
+// colour-attachment writes, a copy, the layout put back), equals download().
+TEST(HostIntegration, vulkan_nativeImageReadInHostCommandBuffer) {
+  VulkanHost host;
+  const std::string hostError = host.create();
+  ASSERT_TRUE(hostError.empty()) << hostError;
+  const Image input = encode(support::photoLike(kWidth, kHeight), Format::RGBA8_UNORM);
+  std::vector<uint8_t> copied;
+  Image downloaded(kWidth, kHeight, Format::RGBA8_UNORM);
+  {
+    vulkan::HostContext context{host.instance, host.physical, host.device, host.queue, host.family};
+    context.framesInFlight = 1;
+    auto created = vulkan::createDevice(context);
+    ASSERT_TRUE(created.ok()) << created.error().describe();
+    vulkan::VulkanDevice& device = **created;
+    {
+      auto bad = device.nativeImage(TextureHandle{12345});
+      ASSERT_FALSE(bad.ok());
+      EXPECT_EQ(bad.error().code, ErrorCode::InvalidHandle);
+      std::cout << "  refused as expected: " << bad.error().describe() << "\n";
+    }
+    auto in = device.createTexture({kWidth, kHeight, Format::RGBA8_UNORM});
+    ASSERT_TRUE(in.ok());
+    ASSERT_TRUE(device.upload(*in, input.bytes).ok());
+    auto chain = makeChain(device, {"sepia", "monochrome"});
+
+    // The host's readback buffer.
+    const VkDeviceSize size = VkDeviceSize{kWidth} * kHeight * 4;
+    VkBufferCreateInfo bc{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bc.size = size;
+    bc.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    VkBuffer buffer = VK_NULL_HANDLE;
+    ASSERT_EQ(vkCreateBuffer(host.device, &bc, nullptr, &buffer), VK_SUCCESS);
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(host.device, buffer, &req);
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = findMemoryType(host.physical, req.memoryTypeBits,
+                                        VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    ASSERT_EQ(vkAllocateMemory(host.device, &ai, nullptr, &memory), VK_SUCCESS);
+    ASSERT_EQ(vkBindBufferMemory(host.device, buffer, memory, 0), VK_SUCCESS);
+
+    TextureHandle output;
+    bool recorded = false;
+    ASSERT_TRUE(host.oneShot([&](VkCommandBuffer cb) {
+      if (!device.beginFrame(cb).ok()) return;
+      auto out = chain->apply({*in});
+      if (!device.endFrame().ok() || !out.ok()) return;
+      auto image = device.nativeImage(*out);
+      if (!image.ok()) return;
+      output = *out;
+      barrier(cb, *image, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+              VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_TRANSFER_READ_BIT,
+              VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+      VkBufferImageCopy region{};
+      region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+      region.imageExtent = {kWidth, kHeight, 1};
+      vkCmdCopyImageToBuffer(cb, *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+      barrier(cb, *image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, 0,
+              VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+      VkBufferMemoryBarrier bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+      bb.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+      bb.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+      bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      bb.buffer = buffer;
+      bb.size = VK_WHOLE_SIZE;
+      vkCmdPipelineBarrier(cb, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &bb, 0,
+                           nullptr);
+      recorded = true;
+    }));
+    ASSERT_TRUE(recorded) << "host frame, apply or nativeImage failed";
+    void* mapped = nullptr;
+    ASSERT_EQ(vkMapMemory(host.device, memory, 0, size, 0, &mapped), VK_SUCCESS);
+    copied.assign(static_cast<const uint8_t*>(mapped), static_cast<const uint8_t*>(mapped) + size);
+    vkUnmapMemory(host.device, memory);
+    // Outside the frame postfx submits its own copy: the image is back in
+    // SHADER_READ_ONLY_OPTIMAL (the layer would report a wrong layout).
+    ASSERT_TRUE(device.download(output, downloaded.bytes).ok());
+    vkDestroyBuffer(host.device, buffer, nullptr);
+    vkFreeMemory(host.device, memory, nullptr);
+    device.destroyTexture(*in);
+  }
+  Image viaNative(kWidth, kHeight, Format::RGBA8_UNORM);
+  viaNative.bytes = copied;
+  expectIdentical(viaNative, downloaded, "host copy of nativeImage vs download");
+  EXPECT_FALSE(downloaded.bytes == input.bytes) << "the chain changed nothing";
+  EXPECT_TRUE(host.messages.lines.empty()) << listMessages(host.messages.lines);
+}
+
 // -------------------------------------------------------------------- GL host
 
 // The few GL entry points the host uses, fetched like a host's loader would.
