@@ -73,12 +73,19 @@ struct VSOut {
 
 VSOut VSMain(VSIn v) {
   VSOut o;
-  const float4 world = mul(model, float4(v.position, 1.0));
-  const float4 prev_world = mul(prev_model, float4(v.prev_position, 1.0));
-  o.position = mul(view_proj, world);
+  // `precise` (no contraction into fused multiply-adds): this frame's and
+  // the previous frame's clip positions are computed by the same operations
+  // in the same order, so equal inputs give equal bits and a still scene
+  // under a still camera has exactly zero velocity (llvmpipe otherwise fuses
+  // one product and not the other: a 1-ulp, 2e-7 px, residue).
+  precise const float4 world = mul(model, float4(v.position, 1.0));
+  precise const float4 clip = mul(view_proj, world);
+  o.position = clip;
 #ifdef PFX_VELOCITY_SLOT
-  o.clip_now = o.position;
-  o.clip_prev = mul(prev_view_proj, prev_world);
+  precise const float4 prev_world = mul(prev_model, float4(v.prev_position, 1.0));
+  precise const float4 prev_clip = mul(prev_view_proj, prev_world);
+  o.clip_now = clip;
+  o.clip_prev = prev_clip;
 #endif
   o.view_pos = mul(view, world).xyz;
   // Normals: model's upper 3x3 (the renderers refuse nothing here; a

@@ -102,7 +102,7 @@ FrameDesc makeFrame(const Camera& c, std::vector<uint32_t> meshes) {
   FrameDesc f;
   f.view = glm::mat4(c.view);
   f.proj = glm::mat4(c.proj);
-  f.prevViewProj = glm::mat4(c.proj * c.view);
+  f.prevViewProj = f.proj * f.view;  // in float, as the renderer computes view_proj: equal bits
   f.znear = 0.1f;
   f.zfar = 50.0f;
   for (uint32_t m : meshes) {
@@ -259,12 +259,13 @@ TEST_F(VulkanHost, everyBufferSetRendersItsBuffersAndOnlyThem) {
           EXPECT_LE(err, 1e-3) << "normal " << k;  // fp16: <= 2^-12 for |x| < 1, plus float normalize
         }
       } else if (b == SceneBuffer::Velocity) {
-        // Identical matrices: no motion. Not bit-exact 0: llvmpipe rounds the
-        // two identical clip products differently by up to a float ulp of NDC
-        // (measured 2^-22 px = 2.4e-7 px); 1e-5 px is far below any effect.
+        // Identical matrices: no motion, exactly (the scene shader computes
+        // both clip positions with `precise`, the same operations in the same
+        // order; without it llvmpipe fused one product and not the other and
+        // left 2.4e-7 px).
         worstStill = std::max({worstStill, double(std::abs(p[0])), double(std::abs(p[1]))});
-        EXPECT_LE(std::abs(p[0]), 1e-5f) << "identical matrices: no motion";
-        EXPECT_LE(std::abs(p[1]), 1e-5f);
+        EXPECT_EQ(p[0], 0.0f) << "identical matrices: no motion";
+        EXPECT_EQ(p[1], 0.0f);
         EXPECT_EQ(p[2], 1.0f);
       } else {
         for (int k = 0; k < 4; ++k)
