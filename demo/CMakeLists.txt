@@ -28,7 +28,10 @@ list(APPEND scene_shader_sources ${scene_gen_dir}/scene_vs.cpp)
 foreach(variant RANGE 15)
   set(defines "")
   set(slot 1)
-  foreach(bit name IN ZIP_LISTS "1;2;4;8" "DEPTH;NORMALS;VELOCITY;MASKS")
+  # ZIP_LISTS takes list variables, not literal lists.
+  set(scene_buffer_bits 1 2 4 8)
+  set(scene_buffer_names DEPTH NORMALS VELOCITY MASKS)
+  foreach(bit name IN ZIP_LISTS scene_buffer_bits scene_buffer_names)
     math(EXPR has "${variant} & ${bit}")
     if(has)
       string(APPEND defines "PFX_${name}_SLOT=${slot};")
@@ -42,7 +45,8 @@ foreach(variant RANGE 15)
             ${out} ${out}.d ${PROJECT_SOURCE_DIR}/shaders_src/include "${defines}"
     DEPENDS postfx-shaderc ${scene_hlsl}
     DEPFILE ${out}.d
-    COMMENT "postfx-shaderc: scene fragment shader variant ${variant}")
+    COMMENT "postfx-shaderc: scene fragment shader variant ${variant}"
+    VERBATIM)  # keeps "${defines}" (NAME=N;NAME=N) one argument, ';' quoted for the shell
   list(APPEND scene_shader_sources ${out})
 endforeach()
 
@@ -63,6 +67,13 @@ set(demo_vulkan_sources
 )
 set(demo_gl_sources
   # render/gl/
+  render/gl/gl_host_functions.cpp
+  render/gl/gl_host_context.cpp
+  render/gl/gl_scene_targets.cpp
+  render/gl/gl_scene_assets.cpp
+  render/gl/scene_uniforms.cpp
+  render/gl/gl_scene_pass.cpp
+  render/gl/gl_backend.cpp
 )
 add_library(postfx_demo_render STATIC render/demo_backend.cpp ${demo_vulkan_sources} ${demo_gl_sources})
 target_include_directories(postfx_demo_render PRIVATE ${POSTFX_GLCOREARB_DIR})

@@ -90,6 +90,15 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cross" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
 endif()
 
+# --- The demo's GL host (demo/render/gl): headless OSMesa, KHR_debug on -------
+if(TARGET postfx_demo_render)
+  add_executable(postfx_demo_gl_tests demo/gl_host_test.cpp)
+  target_link_libraries(postfx_demo_gl_tests PRIVATE postfx_demo_render postfx_test_support GTest::gtest_main)
+  postfx_warnings(postfx_demo_gl_tests)
+  gtest_discover_tests(postfx_demo_gl_tests TEST_PREFIX "demo.gl." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "gpu" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+endif()
+
 # --- The command-line tool, run as a process --------------------------------
 if(POSTFX_BUILD_TOOLS AND POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   add_executable(postfx_cli_tests cli/cli_test.cpp)

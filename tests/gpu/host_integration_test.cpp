@@ -567,6 +567,7 @@ struct HostGl {
   PFNGLUSEPROGRAMPROC UseProgram = nullptr;
   PFNGLGETERRORPROC GetError = nullptr;
   PFNGLFINISHPROC Finish = nullptr;
+  PFNGLGETTEXTUREIMAGEPROC GetTextureImage = nullptr;
 
   // Empty on success, else the first missing name.
   std::string load(gl::GetProcAddress get) {
@@ -593,6 +594,7 @@ struct HostGl {
     fetch(UseProgram, "glUseProgram");
     fetch(GetError, "glGetError");
     fetch(Finish, "glFinish");
+    fetch(GetTextureImage, "glGetTextureImage");
     return missing;
   }
   GLint integer(GLenum what) const {
@@ -698,6 +700,11 @@ TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
     auto imported = device.importTexture(hostTexture, {kWidth, kHeight, Format::RGBA8_UNORM});
     ASSERT_TRUE(imported.ok()) << imported.error().describe();
     {
+      auto name = device.nativeTexture(*imported);
+      ASSERT_TRUE(name.ok()) << name.error().describe();
+      EXPECT_EQ(*name, hostTexture) << "an import's native texture is the host's own";
+    }
+    {
       auto chain = makeChain(device, {"sepia"});
       auto out = chain->apply({*imported});
       ASSERT_TRUE(out.ok()) << out.error().describe();
@@ -705,6 +712,17 @@ TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
       viaImport = Image(kWidth, kHeight, Format::RGBA8_UNORM);
       ASSERT_TRUE(device.download(*out, viaImport.bytes).ok());
       expectRestored("after download");
+      // The GL texture behind the chain's output, read by the host itself.
+      auto native = device.nativeTexture(*out);
+      ASSERT_TRUE(native.ok()) << native.error().describe();
+      EXPECT_NE(*native, hostTexture) << "the output is the chain's texture, not the input";
+      EXPECT_TRUE(glh.IsTexture(*native));
+      Image viaHost(kWidth, kHeight, Format::RGBA8_UNORM);
+      glh.PixelStorei(GL_PACK_ALIGNMENT, 1);
+      glh.GetTextureImage(*native, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(viaHost.bytes.size()),
+                          viaHost.bytes.data());
+      glh.PixelStorei(GL_PACK_ALIGNMENT, 4);
+      expectIdentical(viaHost, viaImport, "host glGetTextureImage of nativeTexture vs download");
     }
     {
       auto own = device.createTexture({kWidth, kHeight, Format::RGBA8_UNORM});
@@ -726,6 +744,11 @@ TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
     device.destroyTexture(*imported);
     glh.Finish();
     EXPECT_TRUE(glh.IsTexture(hostTexture)) << "destroyTexture deleted the host's texture";
+    {
+      auto name = device.nativeTexture(*imported);
+      ASSERT_FALSE(name.ok()) << "destroyed handle still has a native texture";
+      EXPECT_EQ(name.error().code, ErrorCode::InvalidHandle);
+    }
     {
       auto stale = device.describe(*imported);
       ASSERT_FALSE(stale.ok()) << "destroyed handle still described";

@@ -140,6 +140,12 @@ Result<TextureDesc> GlDevice::describe(TextureHandle texture) const {
   return (*t)->desc;
 }
 
+Result<uint32_t> GlDevice::nativeTexture(TextureHandle texture) const {
+  auto t = find(*impl_, texture, "nativeTexture");
+  if (!t.ok()) return t.error();
+  return static_cast<uint32_t>((*t)->name);
+}
+
 Status GlDevice::upload(TextureHandle texture, std::span<const uint8_t> bytes) {
   Impl& s = *impl_;
   auto found = find(s, texture, "upload");

@@ -96,6 +96,13 @@ class GlDevice final : public postfx::Device {
   // Wrap a host-owned GL_TEXTURE_2D (its level 0 must match desc: size and
   // internal format). destroyTexture forgets it without deleting it.
   Result<TextureHandle> importTexture(uint32_t glTextureName, const TextureDesc& desc);
+  // The name of the GL_TEXTURE_2D behind a live handle (InvalidHandle
+  // otherwise): for a texture postfx created, valid until destroyTexture or,
+  // for a chain's output, until the chain's next apply/insert/remove; for an
+  // imported one, the host's own name. The host may read it (bind it for
+  // sampling, attach it to a read framebuffer, glGetTextureImage) but must
+  // not delete it, re-specify it or change its parameters.
+  Result<uint32_t> nativeTexture(TextureHandle texture) const;
   // Captured KHR_debug messages (captureDebugOutput), oldest first, capped.
   const std::vector<std::string>& debugMessages() const;
   // Spirv or Glsl: the path chosen at creation.
