@@ -97,6 +97,15 @@ if(TARGET postfx_demo_render)
   postfx_warnings(postfx_demo_gl_tests)
   gtest_discover_tests(postfx_demo_gl_tests TEST_PREFIX "demo.gl." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "gpu" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # The windowed present path needs an X display: run it on a private Xvfb
+  # (the discovered entry above skips without a display).
+  find_program(POSTFX_XVFB_RUN xvfb-run)
+  if(POSTFX_XVFB_RUN)
+    add_test(NAME demo.gl.windowed_xvfb
+      COMMAND ${POSTFX_XVFB_RUN} -a -s "-screen 0 320x240x24" $<TARGET_FILE:postfx_demo_gl_tests>
+              --gtest_filter=GlHostWindowed.*)
+    set_tests_properties(demo.gl.windowed_xvfb PROPERTIES LABELS "gpu" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  endif()
 endif()
 
 # --- The command-line tool, run as a process --------------------------------

@@ -5,6 +5,7 @@
 // the host's textures; the host's GL state survives postfx. Any KHR_debug
 // error fails the test.
 #include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -456,6 +457,87 @@ TEST_F(GlHostTest, badScenesAndFramesAreRefusedClearly) {
   // The previous scene is still there after the refused setScene calls.
   render(testFrame(), {true, false, false, false});
   EXPECT_NEAR(read(SceneBuffer::Depth)[(size_t(32) * kW + 48) * 4], 3.0, 3e-5);
+}
+
+
+// Windowed: the chain's output blitted to a GLFW window, flipped so the
+// image's top row is the window's top row. Needs an X display (run under
+// xvfb-run); skipped without one.
+TEST(GlHostWindowed, presentFlipsTheOutputOntoTheWindow) {
+  if (glfwInit() != GLFW_TRUE) GTEST_SKIP() << "no display for GLFW (run under xvfb-run)";
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_TRUE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  // Single-buffered: the blit lands in the front buffer, which stays
+  // readable (a swapped-out back buffer is undefined, and Xvfb's front
+  // buffer of a double-buffered window reads back empty).
+  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_FALSE);
+  GLFWwindow* window = glfwCreateWindow(int(kW), int(kH), "gl_host_test", nullptr, nullptr);
+  if (window == nullptr) {
+    glfwTerminate();
+    GTEST_SKIP() << "no GL 4.5 core GLFW window on this display";
+  }
+  {
+    BackendOptions options;
+    options.backend = "gl";
+    options.validation = true;
+    options.window = window;
+    auto created = createBackend(options);
+    ASSERT_TRUE(created.ok()) << created.error().describe();
+    DemoBackend& backend = **created;
+    EXPECT_TRUE(backend.windowed());
+    ASSERT_TRUE(backend.setScene(testScene()).ok());
+    Chain chain(backend.device(), testing::testRegistry());
+    auto r = backend.frame(testFrame(), {}, kW, kH, chain, 0, 0);
+    ASSERT_TRUE(r.ok()) << r.error().describe();
+    std::vector<uint8_t> expected;
+    ASSERT_TRUE(backend.readOutput(*r, expected).ok());
+
+    int fbw = 0, fbh = 0;
+    glfwGetFramebufferSize(window, &fbw, &fbh);
+    ASSERT_EQ(fbw, int(kW));
+    ASSERT_EQ(fbh, int(kH));
+    auto readBuffer = reinterpret_cast<PFNGLREADBUFFERPROC>(glfwGetProcAddress("glReadBuffer"));
+    auto readPixels = reinterpret_cast<PFNGLREADPIXELSPROC>(glfwGetProcAddress("glReadPixels"));
+    auto attachment = reinterpret_cast<PFNGLGETFRAMEBUFFERATTACHMENTPARAMETERIVPROC>(
+        glfwGetProcAddress("glGetFramebufferAttachmentParameteriv"));
+    auto bindFramebuffer = reinterpret_cast<PFNGLBINDFRAMEBUFFERPROC>(glfwGetProcAddress("glBindFramebuffer"));
+    bindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    GLint encoding = 0;
+    attachment(GL_READ_FRAMEBUFFER, GL_FRONT_LEFT, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING, &encoding);
+    readBuffer(GL_FRONT);
+    std::vector<uint8_t> window8(size_t(kW) * kH * 4);
+    readPixels(0, 0, GLsizei(kW), GLsizei(kH), GL_RGBA, GL_UNSIGNED_BYTE, window8.data());
+    for (const auto& m : backend.debugMessages()) ADD_FAILURE() << "KHR_debug: " << m;
+    // sRGB-capable window: the blit encodes with the driver's 8-bit sRGB
+    // conversion (within 1 LSB of the exact encoding readOutput uses).
+    if (encoding != GL_SRGB) {
+      std::cout << "  window framebuffer is not sRGB-capable: comparing rows only\n";
+    }
+    int worst = 0;
+    for (uint32_t y = 0; y < kH; ++y) {
+      for (uint32_t x = 0; x < kW; ++x) {
+        for (int c = 0; c < 3; ++c) {
+          const int got = window8[((size_t(kH - 1 - y)) * kW + x) * 4 + c];  // GL rows are bottom first
+          const int want = expected[(size_t(y) * kW + x) * 4 + c];
+          worst = std::max(worst, std::abs(got - want));
+        }
+      }
+    }
+    std::cout << "  window vs readOutput: max LSB " << worst << " (colour encoding "
+              << (encoding == GL_SRGB ? "sRGB" : "linear") << ")\n";
+    if (encoding == GL_SRGB) EXPECT_LE(worst, 1);
+    // The flip itself, whatever the encoding: the cube (image rows 11..20)
+    // is on the window's upper part, not its lower.
+    const auto windowPixel = [&](uint32_t x, uint32_t imageRow) {
+      return &window8[(size_t(kH - 1 - imageRow) * kW + x) * 4];
+    };
+    EXPECT_NE(windowPixel(48, 16)[2], windowPixel(48, 63 - 16)[2]) << "the cube is not at the window's top";
+  }
+  glfwDestroyWindow(window);
+  glfwTerminate();
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The GL context the demo's GL host renders on: either a headless OSMesa 4.5
 // core context (postfx::gl::OsmesaContext) or the context of the GLFW window
 // the application created (it must be a 4.5 core context; the window should
-// be sRGB-capable so presenting encodes linear output, see gl_frame.hpp).
+// be sRGB-capable so presenting encodes linear output, see gl_backend.cpp).
 //
 // Threading: create() makes the context current on the calling thread; every
 // later call of the backend, destruction included, must be made on a thread
