@@ -118,6 +118,13 @@ set(demo_vulkan_sources
 )
 set(demo_gl_sources
   # render/gl/
+  render/gl/gl_host_functions.cpp
+  render/gl/gl_host_context.cpp
+  render/gl/gl_scene_targets.cpp
+  render/gl/gl_scene_assets.cpp
+  render/gl/scene_uniforms.cpp
+  render/gl/gl_scene_pass.cpp
+  render/gl/gl_backend.cpp
 )
 add_library(postfx_demo_render STATIC render/demo_backend.cpp ${demo_vulkan_sources} ${demo_gl_sources})
 target_include_directories(postfx_demo_render PRIVATE ${POSTFX_GLCOREARB_DIR})
