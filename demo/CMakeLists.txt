@@ -110,7 +110,6 @@ set(demo_vulkan_sources
   # render/vulkan/
   render/vulkan/vk_context.cpp
   render/vulkan/vk_resources.cpp
-  render/vulkan/vk_draw_uniforms.cpp
   render/vulkan/vk_scene_pass.cpp
   render/vulkan/vk_scene_data.cpp
   render/vulkan/vk_swapchain.cpp
@@ -122,11 +121,10 @@ set(demo_gl_sources
   render/gl/gl_host_context.cpp
   render/gl/gl_scene_targets.cpp
   render/gl/gl_scene_assets.cpp
-  render/gl/scene_uniforms.cpp
   render/gl/gl_scene_pass.cpp
   render/gl/gl_backend.cpp
 )
-add_library(postfx_demo_render STATIC render/demo_backend.cpp ${demo_vulkan_sources} ${demo_gl_sources})
+add_library(postfx_demo_render STATIC render/demo_backend.cpp render/scene_uniforms.cpp ${demo_vulkan_sources} ${demo_gl_sources})
 target_include_directories(postfx_demo_render PRIVATE ${POSTFX_GLCOREARB_DIR})
 target_link_libraries(postfx_demo_render PUBLIC postfx_demo_scene postfx::vulkan postfx::gl glfw)
 postfx_warnings(postfx_demo_render)

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <string>
 
-#include "render/gl/scene_uniforms.hpp"
+#include "render/scene_uniforms.hpp"
 #include "render/scene_shaders.hpp"
 
 namespace postfx::demo::glhost {
@@ -56,7 +56,7 @@ Result<GLuint> ScenePass::programFor(const BufferSet& set) {
   const unsigned index = variantIndex(set);
   if (programs_[index] != 0) return programs_[index];
   const std::string variant = "scene fragment variant " + std::to_string(index);
-  auto vs = specialize(gl_, GL_VERTEX_SHADER, sceneVertexShader(), "VSMain", "scene vertex shader");
+  auto vs = specialize(gl_, GL_VERTEX_SHADER, sceneVertexShader(set), "VSMain", "scene vertex shader");
   if (!vs.ok()) return vs.error();
   auto fs = specialize(gl_, GL_FRAGMENT_SHADER, sceneFragmentShader(set), "PSMain", variant);
   if (!fs.ok()) {

@@ -240,7 +240,7 @@ Status SceneData::prepare(VkCommandBuffer cmd, const FrameDesc& frame, uint32_t 
   for (size_t i = 0; i < n; ++i) {
     const DrawCall& draw = frame.draws[i];
     const RenderMaterial& material = materials_[meshes_[draw.mesh].material];
-    const DrawUniforms u = makeDrawUniforms(frame, draw, material, width, height);
+    const DrawUniforms u = drawUniforms(frame, draw, material, width, height);
     std::memcpy(ring_.data() + i * stride_, &u, sizeof(u));
     bufferInfos_[i] = {ring_.handle(), i * stride_, sizeof(DrawUniforms)};
     auto texture = [&](int index) { return index >= 0 ? textures_[size_t(index)].view() : white_.view(); };

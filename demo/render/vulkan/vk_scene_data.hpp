@@ -20,7 +20,7 @@
 #include "postfx/error.hpp"
 #include "render/render_types.hpp"
 #include "render/vulkan/vk_context.hpp"
-#include "render/vulkan/vk_draw_uniforms.hpp"
+#include "render/scene_uniforms.hpp"
 #include "render/vulkan/vk_resources.hpp"
 
 namespace postfx::demo::vk {

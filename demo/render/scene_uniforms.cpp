@@ -1,8 +1,9 @@
-#include "render/gl/scene_uniforms.hpp"
+#include "render/scene_uniforms.hpp"
 
 #include "render/cel_lookup.hpp"
+#include "scene/frame_builder.hpp"
 
-namespace postfx::demo::glhost {
+namespace postfx::demo {
 
 DrawUniforms drawUniforms(const FrameDesc& frame, const DrawCall& draw, const RenderMaterial& material,
                           uint32_t width, uint32_t height) {
@@ -11,7 +12,7 @@ DrawUniforms drawUniforms(const FrameDesc& frame, const DrawCall& draw, const Re
   u.model = draw.model;
   u.prevModel = draw.prevModel;
   u.view = frame.view;
-  u.viewProj = frame.proj * frame.view;
+  u.viewProj = viewProjOf(frame.proj, frame.view);  // the frame builder's prevViewProj is made the same way
   u.prevViewProj = frame.prevViewProj;
   u.baseColor = material.baseColor;
   u.emissive = glm::vec4(material.emissive, 0.0f);
@@ -27,4 +28,4 @@ DrawUniforms drawUniforms(const FrameDesc& frame, const DrawCall& draw, const Re
   return u;
 }
 
-}  // namespace postfx::demo::glhost
+}  // namespace postfx::demo

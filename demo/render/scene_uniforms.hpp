@@ -1,5 +1,5 @@
-// The scene shader's cbuffer `Draw` (demo/shaders/scene.hlsl) as the GL host
-// fills it: five column_major float4x4 (glm's column-major memory order is
+// The scene shader's cbuffer `Draw` (demo/shaders/scene.hlsl) as both hosts
+// fill it (one function, so GL and Vulkan get the same bits): five column_major float4x4 (glm's column-major memory order is
 // HLSL column_major's), eight float4, one float2 — the SPIR-V block's offsets
 // (std140-compatible: every member starts at a multiple of 16 except the
 // trailing float2). One per draw call.
@@ -11,7 +11,7 @@
 
 #include "render/render_types.hpp"
 
-namespace postfx::demo::glhost {
+namespace postfx::demo {
 
 struct DrawUniforms {
   glm::mat4 model;
@@ -39,4 +39,4 @@ static_assert(sizeof(DrawUniforms) == 464);
 DrawUniforms drawUniforms(const FrameDesc& frame, const DrawCall& draw, const RenderMaterial& material,
                           uint32_t width, uint32_t height);
 
-}  // namespace postfx::demo::glhost
+}  // namespace postfx::demo
