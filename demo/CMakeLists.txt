@@ -49,6 +49,13 @@ endforeach()
 # --- the API-neutral scene side --------------------------------------------------
 set(demo_scene_sources
   # scene/ (glTF loading + validation)
+  scene/gltf_loader.cpp
+  scene/gltf_accessors.cpp
+  scene/gltf_validate.cpp
+  scene/gltf_validate_graph.cpp
+  scene/gltf_mesh.cpp
+  scene/gltf_convert.cpp
+  scene/gltf_animations.cpp
   # scene/ (animation, deformation, cameras, frame builder)
 )
 add_library(postfx_demo_scene STATIC ${demo_scene_sources} render/scene_shaders.cpp render/cel_lookup.cpp
