@@ -113,3 +113,16 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   postfx_warnings(postfx_steady_state_tests)
   gtest_discover_tests(postfx_steady_state_tests TEST_PREFIX "steady." PROPERTIES LABELS "steady")
 endif()
+
+# --- The demo's scene side (glTF loading): no GPU ------------------------------
+if(TARGET postfx_demo_scene)
+  add_executable(postfx_demo_scene_tests
+    demo/gltf_loader_test.cpp
+    demo/gltf_loader_errors_test.cpp
+    demo/gltf_samples_test.cpp)
+  target_link_libraries(postfx_demo_scene_tests PRIVATE postfx_demo_scene GTest::gtest_main)
+  target_compile_definitions(postfx_demo_scene_tests PRIVATE
+    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
+  postfx_warnings(postfx_demo_scene_tests)
+  gtest_discover_tests(postfx_demo_scene_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
+endif()

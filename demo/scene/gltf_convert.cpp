@@ -91,7 +91,7 @@ Result<Material> convertMaterial(const Context& ctx, size_t materialIndex) {
     if (it->second.Has("emissiveStrength")) {
       const tinygltf::Value& v = it->second.Get("emissiveStrength");
       const double s = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
-      if (!(s >= 0.0) || !std::isfinite(s))
+      if (!(s >= 0.0) || !std::isfinite(float(s)))
         return fail(ctx, where, "KHR_materials_emissive_strength.emissiveStrength must be a finite number >= 0");
       out.emissiveStrength = float(s);
     }

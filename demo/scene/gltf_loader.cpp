@@ -110,6 +110,9 @@ Status parse(const std::string& file, bool binary, const std::vector<unsigned ch
     return makeError(ErrorCode::FileNotFound, file + ": buffer " + std::to_string(model.buffers.size()) +
                                                   ": file '" + log.missing.back() + "' not found (tinygltf: " +
                                                   oneLine(err) + ")");
+  if (err.find("File size mismatch") != std::string::npos)  // a .bin shorter than its byteLength
+    return makeError(ErrorCode::ParseError, file + ": buffer " + std::to_string(model.buffers.size()) +
+                                                ": file is truncated (tinygltf: " + oneLine(err) + ")");
   return makeError(ErrorCode::ParseError, file + ": tinygltf: " + oneLine(err.empty() ? "failed" : err));
 }
 

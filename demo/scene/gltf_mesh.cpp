@@ -206,7 +206,7 @@ Result<Mesh> convertMesh(const Context& ctx, size_t meshIndex) {
                                                    " morph targets");
   out.weights.assign(targets, 0.0f);
   for (size_t i = 0; i < m.weights.size(); ++i) {
-    if (!std::isfinite(m.weights[i]))
+    if (!std::isfinite(float(m.weights[i])))
       return fail(ctx, named("mesh", meshIndex), "weight " + std::to_string(i) + " is NaN or infinite");
     out.weights[i] = float(m.weights[i]);
   }

@@ -9,9 +9,10 @@
 namespace postfx::demo::gltf {
 namespace {
 
-bool finiteAll(const std::vector<double>& v) {
-  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
-}
+// Finite once converted to the float the Scene stores (1e300 is not).
+bool finite(double x) { return std::isfinite(float(x)); }
+
+bool finiteAll(const std::vector<double>& v) { return std::all_of(v.begin(), v.end(), finite); }
 
 // "FILE: WHERE: FIELD refers to missing KIND I" unless 0 <= index < count
 // (or index == -1 when optional).
@@ -150,15 +151,15 @@ Status checkCameras(const Context& ctx) {
     const std::string where = named("camera", i);
     if (c.type == "perspective") {
       const auto& p = c.perspective;
-      if (!(p.yfov > 0.0 && p.yfov < M_PI) || !(p.znear > 0.0) || !std::isfinite(p.znear) ||
-          !(p.aspectRatio >= 0.0) || !std::isfinite(p.aspectRatio) || !std::isfinite(p.zfar) ||
+      if (!(p.yfov > 0.0 && p.yfov < M_PI) || !(p.znear > 0.0) || !finite(p.znear) ||
+          !(p.aspectRatio >= 0.0) || !finite(p.aspectRatio) || !finite(p.zfar) ||
           (p.zfar != 0.0 && !(p.zfar > p.znear)))
         return fail(ctx, where, "perspective needs 0 < yfov < pi, znear > 0, zfar > znear (or absent), "
                                 "aspectRatio > 0 (or absent)");
     } else if (c.type == "orthographic") {
       const auto& o = c.orthographic;
-      if (o.xmag == 0.0 || o.ymag == 0.0 || !std::isfinite(o.xmag) || !std::isfinite(o.ymag) ||
-          !(o.znear >= 0.0) || !std::isfinite(o.zfar) || !(o.zfar > o.znear))
+      if (o.xmag == 0.0 || o.ymag == 0.0 || !finite(o.xmag) || !finite(o.ymag) || !(o.znear >= 0.0) ||
+          !finite(o.zfar) || !(float(o.zfar) > float(o.znear)))
         return fail(ctx, where, "orthographic needs non-zero xmag/ymag, znear >= 0 and zfar > znear");
     } else {
       return fail(ctx, where, "type '" + c.type + "' is neither perspective nor orthographic");
