@@ -249,3 +249,38 @@ TEST(GltfLoaderErrors, WrongEncodingForSemanticAndUnsupportedMode) {
 
 }  // namespace
 }  // namespace postfx::demo
+
+namespace postfx::demo {
+namespace {
+
+// No crash on any prefix of a .glb, nor on corrupted binary data: every cut
+// is an error; corrupted bytes load or fail, but never crash.
+TEST(GltfLoaderErrors, EveryTruncationAndByteFlipFailsCleanly) {
+  const auto dir = test::testDir();
+  GltfBuilder b = triangle();
+  const std::string whole = b.write(dir, "whole", Form::Glb);
+  std::ifstream in(whole, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string cut = (dir / "cut.glb").string();
+  for (size_t n = 0; n < bytes.size(); ++n) {
+    std::ofstream(cut, std::ios::binary | std::ios::trunc).write(bytes.data(), std::streamsize(n));
+    EXPECT_FALSE(loadGltf(cut).ok()) << n << " bytes loaded";
+  }
+  size_t failures = 0;
+  uint32_t seed = 12345;
+  for (int trial = 0; trial < 100; ++trial) {
+    std::string flipped = bytes;
+    for (int k = 0; k < 4; ++k) {
+      seed = seed * 1664525u + 1013904223u;
+      // Half the trials anywhere after the header, half inside the BIN payload.
+      const size_t from = trial % 2 ? 20 : flipped.size() - b.bin.size();
+      flipped[from + (seed >> 8) % (flipped.size() - from)] ^= char(1 + (seed & 0x7f));
+    }
+    std::ofstream(cut, std::ios::binary | std::ios::trunc).write(flipped.data(), std::streamsize(flipped.size()));
+    failures += loadGltf(cut).ok() ? 0 : 1;
+  }
+  std::cout << "  100 corrupted copies: " << failures << " rejected, " << 100 - failures << " loaded\n";
+}
+
+}  // namespace
+}  // namespace postfx::demo
