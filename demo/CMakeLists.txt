@@ -93,6 +93,13 @@ add_custom_target(postfx_demo_scene_files DEPENDS ${demo_scene_files})
 # --- the API-neutral scene side --------------------------------------------------
 set(demo_scene_sources
   # scene/ (glTF loading + validation)
+  scene/gltf_loader.cpp
+  scene/gltf_accessors.cpp
+  scene/gltf_validate.cpp
+  scene/gltf_validate_graph.cpp
+  scene/gltf_mesh.cpp
+  scene/gltf_convert.cpp
+  scene/gltf_animations.cpp
   # scene/ (animation, deformation, cameras, frame builder)
   scene/animation.cpp
   scene/deform.cpp

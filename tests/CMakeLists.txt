@@ -185,4 +185,14 @@ if(TARGET postfx_demo_scene)
   add_dependencies(postfx_demo_scene_gen_tests postfx_demo_scene_files postfx-demo-scene-gen)
   postfx_warnings(postfx_demo_scene_gen_tests)
   gtest_discover_tests(postfx_demo_scene_gen_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
+  # glTF loading and validation
+  add_executable(postfx_demo_scene_tests
+    demo/gltf_loader_test.cpp
+    demo/gltf_loader_errors_test.cpp
+    demo/gltf_samples_test.cpp)
+  target_link_libraries(postfx_demo_scene_tests PRIVATE postfx_demo_scene GTest::gtest_main)
+  target_compile_definitions(postfx_demo_scene_tests PRIVATE
+    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
+  postfx_warnings(postfx_demo_scene_tests)
+  gtest_discover_tests(postfx_demo_scene_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
 endif()
