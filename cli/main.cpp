@@ -28,7 +28,11 @@ int list(Registry& registry) {
         for (size_t i = 0; i < p.choices.size(); ++i) std::cout << (i ? "|" : "") << p.choices[i];
         std::cout << "}";
       } else if (p.type != ParamType::Bool) {
-        std::cout << "  [" << p.min[0] << ", " << p.max[0] << "]";
+        // Per-component ranges: the first component's, noted when they differ.
+        bool uniform = true;
+        for (int i = 1; i < componentCount(p.type); ++i)
+          uniform = uniform && p.min[i] == p.min[0] && p.max[i] == p.max[0];
+        std::cout << "  [" << p.min[0] << ", " << p.max[0] << "]" << (uniform ? "" : " (component 0)");
       }
       if (!p.description.empty()) std::cout << "  " << p.description;
       std::cout << "\n";

@@ -15,6 +15,7 @@ std::string_view toString(ParamType type) {
     case ParamType::Int: return "int";
     case ParamType::Bool: return "bool";
     case ParamType::Enum: return "enum";
+    case ParamType::Float4x4: return "float4x4";
   }
   return "?";
 }
@@ -24,6 +25,7 @@ int componentCount(ParamType type) {
     case ParamType::Float2: return 2;
     case ParamType::Float3: return 3;
     case ParamType::Float4: return 4;
+    case ParamType::Float4x4: return 16;
     default: return 1;
   }
 }
@@ -47,7 +49,7 @@ std::string toString(const ParamValue& value) {
 namespace {
 
 const char* valueTypeName(const ParamValue& v) {
-  static const char* names[] = {"bool", "int", "float", "float2", "float3", "float4", "string"};
+  static const char* names[] = {"bool", "int", "float", "float2", "float3", "float4", "string", "float4x4"};
   return names[v.index()];
 }
 
@@ -70,14 +72,16 @@ Result<ParamComponents> checkParam(const ParamDesc& d, const ParamValue& v) {
       break;
     case ParamType::Float2:
     case ParamType::Float3:
-    case ParamType::Float4: {
+    case ParamType::Float4:
+    case ParamType::Float4x4: {
       bool matched = false;
       std::visit(
           [&](const auto& a) {
             using T = std::decay_t<decltype(a)>;
             if constexpr (std::is_same_v<T, std::array<double, 2>> ||
                           std::is_same_v<T, std::array<double, 3>> ||
-                          std::is_same_v<T, std::array<double, 4>>) {
+                          std::is_same_v<T, std::array<double, 4>> ||
+                          std::is_same_v<T, std::array<double, 16>>) {
               if (int(a.size()) == n) {
                 for (int i = 0; i < n; ++i) c[i] = a[i];
                 matched = true;
@@ -100,7 +104,7 @@ Result<ParamComponents> checkParam(const ParamDesc& d, const ParamValue& v) {
       auto* s = std::get_if<std::string>(&v);
       if (!s) return wrongType(d, v);
       for (size_t i = 0; i < d.choices.size(); ++i)
-        if (d.choices[i] == *s) return ParamComponents{double(i), 0, 0, 0};
+        if (d.choices[i] == *s) return ParamComponents{double(i)};
       std::string list;
       for (const auto& ch : d.choices) list += (list.empty() ? "" : ", ") + ch;
       return makeError(ErrorCode::OutOfRange,
@@ -112,7 +116,11 @@ Result<ParamComponents> checkParam(const ParamDesc& d, const ParamValue& v) {
       if (!std::isfinite(c[i]) || c[i] < d.min[i] || c[i] > d.max[i]) {
         std::ostringstream msg;
         msg << "parameter '" << d.name << "' = " << toString(v) << " is outside [" << d.min[i]
-            << ", " << d.max[i] << "]" << (n > 1 ? " in component " + std::to_string(i) : "");
+            << ", " << d.max[i] << "]";
+        if (d.type == ParamType::Float4x4)
+          msg << " in element [" << i / 4 << "][" << i % 4 << "] (row, column)";
+        else if (n > 1)
+          msg << " in component " << i;
         return makeError(ErrorCode::OutOfRange, msg.str());
       }
     }
@@ -125,7 +133,8 @@ ParamValue toValue(const ParamDesc& d, const ParamComponents& c) {
     case ParamType::Float: return c[0];
     case ParamType::Float2: return std::array<double, 2>{c[0], c[1]};
     case ParamType::Float3: return std::array<double, 3>{c[0], c[1], c[2]};
-    case ParamType::Float4: return c;
+    case ParamType::Float4: return std::array<double, 4>{c[0], c[1], c[2], c[3]};
+    case ParamType::Float4x4: return c;
     case ParamType::Int: return int64_t(c[0]);
     case ParamType::Bool: return c[0] != 0.0;
     case ParamType::Enum: {
@@ -167,19 +176,25 @@ Result<ParamValue> parseParamText(const ParamDesc& d, std::string_view text) {
     }
     default: {
       const int n = componentCount(d.type);
-      std::array<double, 4> c{};
-      int count = 0;
+      ParamComponents c{};
+      int count = 0;  // numbers read (past kMaxParamComponents only counted)
       size_t start = 0;
-      while (count < 4) {
+      for (;;) {
         const size_t comma = text.find(',', start);
-        if (!number(text.substr(start, comma - start), c[count])) return bad();
+        double x = 0;
+        if (!number(text.substr(start, comma - start), x)) return bad();
+        if (count < kMaxParamComponents) c[size_t(count)] = x;
         ++count;
         if (comma == std::string_view::npos) break;
         start = comma + 1;
       }
-      if (count != n) return bad();
+      if (count != n)
+        return makeError(ErrorCode::WrongType, "parameter '" + d.name + "' is " + std::string(toString(d.type)) +
+                                                   ", which takes " + std::to_string(n) + " comma-separated numbers (" +
+                                                   std::to_string(count) + " given: '" + std::string(text) + "')");
       if (n == 2) return ParamValue(std::array<double, 2>{c[0], c[1]});
       if (n == 3) return ParamValue(std::array<double, 3>{c[0], c[1], c[2]});
+      if (n == 4) return ParamValue(std::array<double, 4>{c[0], c[1], c[2], c[3]});
       return ParamValue(c);
     }
   }

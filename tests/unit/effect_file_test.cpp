@@ -239,3 +239,105 @@ float4 main(float4 p : SV_Position) : SV_Target { return source.Load(int3(p.xy, 
   ASSERT_FALSE(linked.ok());
   EXPECT_EQ(linked.error().code, ErrorCode::BindingError);
 }
+
+// float4x4 parameters: 16 numbers row by row, or 4 rows of 4; no default = identity.
+TEST(EffectFile, Float4x4DefaultsAreRowByRow) {
+  auto r = parseEffectDescription("fx/m.pfx", R"({"name": "m", "parameters": {
+      "flat": { "type": "float4x4", "default": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16] },
+      "rows": { "type": "float4x4", "default": [[1, 2, 3, 4], [5, 6, 7, 8], [9, 10, 11, 12], [13, 14, 15, 16]],
+                "min": -20, "max": [[20, 20, 20, 20], [20, 20, 20, 20], [20, 20, 20, 20], [20, 20, 20, 16]] },
+      "none": { "type": "float4x4" } },
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  ASSERT_TRUE(r.ok()) << r.error().describe();
+  EXPECT_EQ(r->params[0].type, ParamType::Float4x4);
+  EXPECT_EQ(r->params[0].defaultValue, r->params[1].defaultValue);
+  EXPECT_EQ(r->params[0].defaultValue[4], 5.0) << "element [1][0]";
+  EXPECT_EQ(r->params[1].max[15], 16.0);
+  EXPECT_EQ(r->params[1].min[9], -20.0) << "a number broadcasts";
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(r->params[2].defaultValue[size_t(i)], i % 5 == 0 ? 1.0 : 0.0) << i;
+}
+
+TEST(EffectFile, Float4x4ErrorsAreLocated) {
+  Error count = parseError(R"({"name": "a", "parameters": {
+  "m": {"type": "float4x4", "default": [1, 0, 0, 0, 0, 1, 0, 0]}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  EXPECT_EQ(count.where.line, 2);
+  EXPECT_EQ(count.where.column, 29);
+  EXPECT_NE(count.message.find("16 numbers"), std::string::npos);
+  Error row = parseError(R"({"name": "a", "parameters": {
+  "m": {"type": "float4x4", "default": [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1], [0, 0, 0, 1]]}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  EXPECT_EQ(row.where.line, 2);
+  EXPECT_EQ(row.where.column, 69) << "the short row is located";
+  Error type = parseError(R"({"name": "a", "parameters": {
+  "m": {"type": "float4x4", "default": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, "0", 1]}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  EXPECT_EQ(type.where.line, 2);
+  EXPECT_EQ(type.where.column, 83) << "the string element is located";
+  Error range = parseError(R"({"name": "a", "parameters": {
+  "m": {"type": "float4x4", "max": 0.5}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  EXPECT_EQ(range.where.line, 2) << "the identity default exceeds max 0.5";
+  EXPECT_NE(range.message.find("[0][0]"), std::string::npos);
+  Error unknown = parseError(R"({"name": "a", "parameters": {"m": {"type": "float3x3", "default": 0}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  EXPECT_NE(unknown.message.find("float4x4"), std::string::npos) << "the known types are listed";
+}
+
+namespace {
+Result<CompiledShader> compileMatrixShader(const std::string& declaration,
+                                           ShaderLanguage language = ShaderLanguage::Hlsl) {
+  if (language == ShaderLanguage::Glsl)
+    return compileShader({"x.glsl", "#version 450\nlayout(binding = 0, std140) uniform Params { " + declaration +
+                                        " };\nlayout(location = 0) out vec4 color;\n"
+                                        "void main() { color = m * vec4(gl_FragCoord.xy, 0, 1); }\n",
+                          ShaderLanguage::Glsl});
+  return compileShader({"x.hlsl", "cbuffer Params : register(b0) { " + declaration + " };\n"
+                                  "float4 main(float4 p : SV_Position) : SV_Target { return mul(m, float4(p.xy, 0, 1)); }\n"});
+}
+}  // namespace
+
+TEST(LinkEffect, Float4x4MembersAreReflectedWithTheirLayout) {
+  // HLSL's default column_major keeps m's columns contiguous, row_major its rows;
+  // GLSL's default (column-major) keeps M's columns. The GPU test
+  // (tests/gpu/motion_blur_test.cpp, MatrixParameter) checks the maths.
+  struct Case {
+    std::string declaration;
+    ShaderLanguage language;
+    bool rowsContiguous;
+  } cases[] = {{"float4x4 m; float gain;", ShaderLanguage::Hlsl, false},
+               {"column_major float4x4 m;", ShaderLanguage::Hlsl, false},
+               {"row_major float4x4 m;", ShaderLanguage::Hlsl, true},
+               {"mat4 m;", ShaderLanguage::Glsl, false},
+               {"layout(row_major) mat4 m;", ShaderLanguage::Glsl, true}};
+  for (const Case& c : cases) {
+    auto shader = compileMatrixShader(c.declaration, c.language);
+    ASSERT_TRUE(shader.ok()) << c.declaration << ": " << shader.error().describe();
+    ASSERT_GE(shader->reflection.uniforms.size(), 1u);
+    const UniformMember& m = shader->reflection.uniforms[0];
+    EXPECT_EQ(m.type, UniformType::Float4x4) << c.declaration;
+    EXPECT_EQ(m.size, 64u) << c.declaration;
+    EXPECT_EQ(m.matrixRowsContiguous, c.rowsContiguous) << c.declaration;
+  }
+}
+
+TEST(LinkEffect, OnlyFloat4x4MatricesPassTheLint) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"float3x3 m;", "m[0][0]"}, {"float4x3 m;", "m[0][0]"}, {"float2x2 m;", "m[0][0]"}, {"float4x4 m[2];", "m[1][0][0]"}};
+  for (const auto& [declaration, read] : cases) {
+    auto shader = compileShader({"x.hlsl", std::string("cbuffer Params : register(b0) { ") + declaration +
+                                               " };\nfloat4 main(float4 p : SV_Position) : SV_Target { return "
+                                               "float4(" + read + ", 0, 0, 1); }\n"});
+    ASSERT_FALSE(shader.ok()) << declaration;
+    std::cout << "  " << declaration << " error seen: " << shader.error().describe() << "\n";
+    EXPECT_EQ(shader.error().code, ErrorCode::BindingError) << declaration;
+  }
+  auto desc = parseEffectDescription("x.pfx", R"({"name": "x", "parameters": {"m": {"type": "float4", "default": 0}},
+    "passes": [{"name": "p", "shader": "x.hlsl"}]})");
+  ASSERT_TRUE(desc.ok());
+  auto shader = compileMatrixShader("float4x4 m;");
+  ASSERT_TRUE(shader.ok());
+  auto linked = linkEffect(*desc, {*shader});
+  ASSERT_FALSE(linked.ok()) << "a float4 parameter does not bind a float4x4 member";
+  EXPECT_EQ(linked.error().code, ErrorCode::BindingError);
+}

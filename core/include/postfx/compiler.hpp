@@ -54,12 +54,19 @@ struct CompileOptions {
 };
 
 // One member of the binding-0 cbuffer, as laid out by the HLSL packing rules.
-enum class UniformType : uint8_t { Float, Float2, Float3, Float4, Int, Uint, Bool, Other };
+enum class UniformType : uint8_t { Float, Float2, Float3, Float4, Int, Uint, Bool, Float4x4, Other };
 struct UniformMember {
   std::string name;
   UniformType type = UniformType::Other;
   uint32_t offset = 0;  // bytes from the start of the cbuffer
   uint32_t size = 0;    // bytes
+  // Float4x4 only. Let m be the matrix the shader's maths means (HLSL: mul(m, v)
+  // is m·v, m[r] row r; GLSL: M * v). true: the 4 bytes at offset + 16·r + 4·c
+  // hold m[r][c] (rows contiguous); false: at offset + 16·c + 4·r (columns
+  // contiguous). Derived from the SPIR-V RowMajor/ColMajor decoration and the
+  // source language (glslang gives HLSL matrices transposed: HLSL's default
+  // column_major is SPIR-V RowMajor of the transpose).
+  bool matrixRowsContiguous = false;
 };
 
 struct ShaderReflection {

@@ -140,6 +140,7 @@ inline constexpr ReservedUniform kReservedUniforms[] = {
 struct UniformSlot {
   int32_t offset = -1;  // -1: not in this pass
   UniformType type = UniformType::Other;
+  bool matrixRowsContiguous = false;  // Float4x4: see UniformMember
 };
 
 // Where a pass input comes from, resolved at link time.

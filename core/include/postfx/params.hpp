@@ -13,34 +13,48 @@
 
 namespace postfx {
 
-enum class ParamType : uint8_t { Float, Float2, Float3, Float4, Int, Bool, Enum };
+enum class ParamType : uint8_t { Float, Float2, Float3, Float4, Int, Bool, Enum, Float4x4 };
 std::string_view toString(ParamType type);
-int componentCount(ParamType type);  // 1 for scalars, bools and enums
+int componentCount(ParamType type);  // 1 for scalars, bools and enums; 16 for float4x4
+
+// The most components a parameter has (float4x4).
+inline constexpr int kMaxParamComponents = 16;
 
 // A value as the host passes it. Float parameters accept double (or int64_t);
-// FloatN accept std::array<double, N>; Int accepts int64_t; Bool accepts bool;
+// FloatN accept std::array<double, N>; Float4x4 accepts std::array<double, 16>
+// holding m[row][col] row by row (element 4·row + col), m being the matrix of
+// the maths: HLSL's mul(m, v) is m·v; Int accepts int64_t; Bool accepts bool;
 // Enum accepts the choice's name.
 using ParamValue = std::variant<bool, int64_t, double, std::array<double, 2>, std::array<double, 3>,
-                                std::array<double, 4>, std::string>;
+                                std::array<double, 4>, std::string, std::array<double, 16>>;
 std::string toString(const ParamValue& value);
+
+// Normalised storage of one parameter's value: components (Enum: the index;
+// Float4x4: m[row][col] at 4·row + col). Unused components are 0.
+using ParamComponents = std::array<double, kMaxParamComponents>;
+
+// Every component set to `v`.
+constexpr ParamComponents broadcastComponents(double v) {
+  ParamComponents c{};
+  for (double& x : c) x = v;
+  return c;
+}
 
 struct ParamDesc {
   std::string name;         // also the name of its cbuffer member
   ParamType type = ParamType::Float;
-  std::array<double, 4> defaultValue{};  // components; Enum: index of the default choice
-  std::array<double, 4> min{-1e30, -1e30, -1e30, -1e30};  // per component, inclusive
-  std::array<double, 4> max{1e30, 1e30, 1e30, 1e30};
+  ParamComponents defaultValue{};  // components; Enum: index of the default choice
+  ParamComponents min = broadcastComponents(-1e30);  // per component, inclusive
+  ParamComponents max = broadcastComponents(1e30);
   std::vector<std::string> choices;  // Enum only; stored in the cbuffer as int index
   std::string description;
 };
 
-// Normalised storage of one parameter's value: components (Enum: the index).
-using ParamComponents = std::array<double, 4>;
-
 // Checks `value` against `desc`: WrongType or OutOfRange naming the parameter.
 Result<ParamComponents> checkParam(const ParamDesc& desc, const ParamValue& value);
 ParamValue toValue(const ParamDesc& desc, const ParamComponents& components);
-// Parses text such as "0.3", "1,0.5,0", "true", "yiq" for `desc`.
+// Parses text such as "0.3", "1,0.5,0", "true", "yiq" for `desc`; a float4x4
+// is 16 comma-separated numbers, row by row.
 Result<ParamValue> parseParamText(const ParamDesc& desc, std::string_view text);
 
 // Name/value pairs given at insert time, applied over the defaults.

@@ -42,6 +42,13 @@ void writeUniform(std::vector<uint8_t>& block, const UniformSlot& slot, const do
       std::memcpy(dst, &v, 4);
       break;
     }
+    case UniformType::Float4x4:  // c: m[r][c] at 4·r + c
+      for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) {
+          const float f = float(c[4 * r + k]);
+          std::memcpy(dst + (slot.matrixRowsContiguous ? 16 * r + 4 * k : 16 * k + 4 * r), &f, 4);
+        }
+      break;
     case UniformType::Other: break;
   }
 }

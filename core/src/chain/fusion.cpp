@@ -25,6 +25,7 @@ const char* hlslType(UniformType t) {
     case UniformType::Int: return "int";
     case UniformType::Uint: return "uint";
     case UniformType::Bool: return "bool";
+    case UniformType::Float4x4: return "float4x4";  // the fused reflection gives its layout
     case UniformType::Other: break;
   }
   return "float";
@@ -32,6 +33,7 @@ const char* hlslType(UniformType t) {
 
 int sortRank(UniformType t) {  // 16-byte vectors first keeps offsets std140-valid
   switch (t) {
+    case UniformType::Float4x4:
     case UniformType::Float3:
     case UniformType::Float4: return 0;
     case UniformType::Float2: return 1;
@@ -138,7 +140,7 @@ Result<int32_t> Chain::fusedProgramFor(const std::vector<uint32_t>& instances) {
   fp->shader = std::move(*compiled);
   for (const UniformMember& m : fp->shader.reflection.uniforms) {
     FusedProgram::Member member;
-    member.slot = {int32_t(m.offset), m.type};
+    member.slot = {int32_t(m.offset), m.type, m.matrixRowsContiguous};
     bool found = false;
     for (size_t r = 0; r < std::size(kReservedUniforms) && !found; ++r)
       if (m.name == kReservedUniforms[r].name) member.index = uint32_t(r), found = true;

@@ -10,8 +10,10 @@ namespace {
 constexpr uint32_t kMaxTextureSlots = 16;
 
 UniformType uniformTypeOf(const spirv_cross::SPIRType& t) {
-  if (!t.array.empty() || t.columns != 1) return UniformType::Other;
   using BT = spirv_cross::SPIRType::BaseType;
+  if (t.array.empty() && t.basetype == BT::Float && t.columns == 4 && t.vecsize == 4 && t.width == 32)
+    return UniformType::Float4x4;
+  if (!t.array.empty() || t.columns != 1) return UniformType::Other;
   if (t.basetype == BT::Float) {
     switch (t.vecsize) {
       case 1: return UniformType::Float;
@@ -26,6 +28,27 @@ UniformType uniformTypeOf(const spirv_cross::SPIRType& t) {
     if (t.basetype == BT::Boolean) return UniformType::Bool;
   }
   return UniformType::Other;
+}
+
+// The OpSource language of a module (5 = HLSL, 2 = GLSL; 0 when absent).
+uint32_t sourceLanguage(const std::vector<uint32_t>& words) {
+  constexpr uint32_t kOpSource = 3;
+  for (size_t i = 5; i < words.size();) {
+    const uint32_t count = words[i] >> 16, opcode = words[i] & 0xffff;
+    if (count == 0) break;
+    if (opcode == kOpSource && count >= 2) return words[i + 1];
+    i += count;
+  }
+  return 0;
+}
+
+// See UniformMember::matrixRowsContiguous. SPIR-V RowMajor stores the rows of
+// the SPIR-V matrix M contiguously; glslang's HLSL matrix m is M transposed
+// (HLSL row r = SPIR-V column r, mul(m, v) = OpVectorTimesMatrix), GLSL's is M.
+bool matrixRowsContiguous(const spirv_cross::Compiler& compiler, uint32_t structType, uint32_t member,
+                          bool hlsl) {
+  const bool spirvRowMajor = compiler.has_member_decoration(structType, member, spv::DecorationRowMajor);
+  return hlsl ? !spirvRowMajor : spirvRowMajor;
 }
 
 Error lintError(const std::string& path, const std::string& message) {
@@ -45,6 +68,7 @@ Result<ShaderReflection> reflectShader(const std::vector<uint32_t>& spirv) {
     if (!resources.uniform_buffers.empty()) {
       const auto& ubo = resources.uniform_buffers.front();
       const auto& type = compiler.get_type(ubo.base_type_id);
+      const bool hlsl = sourceLanguage(spirv) != 2;  // GLSL = 2; glslang's HLSL = 5
       out.uniformBytes = uint32_t(compiler.get_declared_struct_size(type));
       for (uint32_t i = 0; i < type.member_types.size(); ++i) {
         UniformMember m;
@@ -52,6 +76,8 @@ Result<ShaderReflection> reflectShader(const std::vector<uint32_t>& spirv) {
         m.type = uniformTypeOf(compiler.get_type(type.member_types[i]));
         m.offset = compiler.type_struct_member_offset(type, i);
         m.size = uint32_t(compiler.get_declared_struct_member_size(type, i));
+        if (m.type == UniformType::Float4x4)
+          m.matrixRowsContiguous = matrixRowsContiguous(compiler, ubo.base_type_id, i, hlsl);
         out.uniforms.push_back(std::move(m));
       }
     }
@@ -106,11 +132,14 @@ Status lintSpirv(const std::vector<uint32_t>& words, ShaderStage stage, const st
       for (uint32_t i = 0; i < type.member_types.size(); ++i) {
         const auto& mt = compiler.get_type(type.member_types[i]);
         const std::string name = compiler.get_member_name(ubo.base_type_id, i);
-        if (uniformTypeOf(mt) == UniformType::Other)
-          return bindingError(path, "cbuffer member '" + name + "': parameters are scalars or vectors "
-                                    "(float, float2..4, int, uint, bool), not arrays, matrices or structs");
+        const UniformType ut = uniformTypeOf(mt);
+        if (ut == UniformType::Other)
+          return bindingError(path, "cbuffer member '" + name + "': parameters are scalars, vectors or float4x4 "
+                                    "(float, float2..4, float4x4, int, uint, bool), not arrays, other matrices or structs");
+        if (ut == UniformType::Float4x4 && compiler.type_struct_member_matrix_stride(type, i) != 16)
+          return bindingError(path, "cbuffer member '" + name + "': a float4x4 needs a matrix stride of 16 bytes");
         const uint32_t offset = compiler.type_struct_member_offset(type, i);
-        const uint32_t align = mt.vecsize == 1 ? 4 : mt.vecsize == 2 ? 8 : 16;
+        const uint32_t align = ut == UniformType::Float4x4 ? 16 : mt.vecsize == 1 ? 4 : mt.vecsize == 2 ? 8 : 16;
         if (offset % align != 0)
           return bindingError(path, "cbuffer member '" + name + "' lands at offset " + std::to_string(offset) +
                                     ", which GLSL's std140 cannot express (a " + std::to_string(mt.vecsize) +

@@ -59,6 +59,19 @@ class Parser {
       }
       return c;
     }
+    if (n == 16 && v.is_array() && v.size() == 4) {  // float4x4 as 4 rows of 4
+      for (size_t r = 0; r < 4; ++r) {
+        const std::string rp = pointer + "/" + std::to_string(r);
+        if (!v[r].is_array() || v[r].size() != 4) return error(rp, what + ": a matrix row is an array of 4 numbers");
+        for (size_t k = 0; k < 4; ++k) {
+          if (!v[r][k].is_number()) return error(rp + "/" + std::to_string(k), what + " components must be numbers");
+          c[4 * r + k] = v[r][k].get<double>();
+        }
+      }
+      return c;
+    }
+    if (n == 16)
+      return error(pointer, what + " must be a number, an array of 16 numbers (row by row) or 4 rows of 4 numbers");
     return error(pointer, what + " must be a number or an array of " + std::to_string(n) + " numbers");
   }
 
@@ -77,19 +90,22 @@ class Parser {
     static const std::pair<const char*, ParamType> types[] = {
         {"float", ParamType::Float}, {"float2", ParamType::Float2}, {"float3", ParamType::Float3},
         {"float4", ParamType::Float4}, {"int", ParamType::Int}, {"bool", ParamType::Bool},
-        {"enum", ParamType::Enum}};
+        {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}};
     bool known = false;
     for (const auto& [n, t] : types)
       if (*typeName == n) { d.type = t; known = true; }
     if (!known)
       return error(pointer + "/type", "unknown parameter type '" + *typeName +
-                                          "' (float, float2, float3, float4, int, bool, enum)");
+                                          "' (float, float2, float3, float4, float4x4, int, bool, enum)");
     auto descr = string(v, pointer, "description", false);
     if (!descr) return descr.error();
     d.description = *descr;
     const int n = componentCount(d.type);
-    if (!v.contains("default")) return error(pointer, "parameter '" + name + "' needs a 'default'");
-    const json& def = v["default"];
+    // A float4x4 without a default is the identity.
+    static const json identity = json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+    if (!v.contains("default") && d.type != ParamType::Float4x4)
+      return error(pointer, "parameter '" + name + "' needs a 'default'");
+    const json& def = v.contains("default") ? v["default"] : identity;
     if (d.type == ParamType::Enum) {
       if (!v.contains("choices") || !v["choices"].is_array() || v["choices"].empty())
         return error(pointer, "enum parameter '" + name + "' needs a non-empty 'choices' array");
@@ -132,7 +148,10 @@ class Parser {
     for (int i = 0; i < n; ++i) {
       if (d.min[i] > d.max[i]) return error(pointer, "parameter '" + name + "': min > max");
       if (!(d.defaultValue[i] >= d.min[i] && d.defaultValue[i] <= d.max[i]))
-        return error(pointer + "/default", "default of '" + name + "' is outside [min, max]");
+        return error(v.contains("default") ? pointer + "/default" : pointer,
+                     "default of '" + name + "' is outside [min, max]" +
+                         (n == 16 ? " in element [" + std::to_string(i / 4) + "][" + std::to_string(i % 4) + "]"
+                                  : n > 1 ? " in component " + std::to_string(i) : ""));
     }
     return d;
   }

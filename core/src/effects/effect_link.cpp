@@ -14,6 +14,7 @@ bool compatible(ParamType p, UniformType u) {
     case ParamType::Float2: return u == UniformType::Float2;
     case ParamType::Float3: return u == UniformType::Float3;
     case ParamType::Float4: return u == UniformType::Float4;
+    case ParamType::Float4x4: return u == UniformType::Float4x4;
     case ParamType::Int:
     case ParamType::Enum: return u == UniformType::Int || u == UniformType::Uint;
     case ParamType::Bool: return u == UniformType::Bool || u == UniformType::Int || u == UniformType::Uint;
@@ -70,7 +71,7 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
         if (!compatible(desc.params[i].type, m.type))
           return bindingError(pass, "cbuffer member '" + m.name + "' does not match parameter type " +
                                         std::string(toString(desc.params[i].type)));
-        cp.paramSlots[i] = {int32_t(m.offset), m.type};
+        cp.paramSlots[i] = {int32_t(m.offset), m.type, m.matrixRowsContiguous};
         paramUsed[i] = true;
         matched = true;
       }

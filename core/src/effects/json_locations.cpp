@@ -72,8 +72,11 @@ JsonLocations::JsonLocations(const std::string& text) {
         stack.back().pendingKey = s;
         positions_[stack.back().pointer + "/" + escapeKey(s)] = {startLine, startCol};
         expectKey = false;
-      } else {
+      } else {  // a string value: located at its opening quote
+        const int endLine = line, endCol = col;
+        line = startLine, col = startCol;
         beginValue();
+        line = endLine, col = endCol;
       }
       continue;
     }

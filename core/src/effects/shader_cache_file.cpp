@@ -1,7 +1,7 @@
 // The .pfxspv file format of ShaderCache (shader_cache.hpp): host byte order,
 //   "PFXSPV\r\n"  u32 format version  u64 key
 //   u32 n, n × { str name, u32 includer, u64 text hash }           includes
-//   u32 uniformBytes, u32 n, n × { str name, u8 type, u32 offset, u32 size },
+//   u32 uniformBytes, u32 n, n × { str name, u8 type, u32 offset, u32 size, u8 matrix rows contiguous },
 //   u32 textureSlots, u32 n, n × str textureName, u8 readsTexcoord  reflection
 //   u32 n, n × u32 SPIR-V word
 //   u64 FNV-1a-64 of every byte before it
@@ -16,7 +16,7 @@ namespace postfx {
 namespace {
 
 constexpr char kMagic[8] = {'P', 'F', 'X', 'S', 'P', 'V', '\r', '\n'};
-constexpr uint32_t kFormatVersion = 1;
+constexpr uint32_t kFormatVersion = 2;  // 2: float4x4 members and their layout byte
 constexpr uint32_t kSpirvMagic = 0x07230203;
 
 class Writer {
@@ -92,6 +92,7 @@ std::string ShaderCache::encodeEntry(uint64_t key, const Entry& e) {
     w.u8(uint8_t(m.type));
     w.u32(m.offset);
     w.u32(m.size);
+    w.u8(m.matrixRowsContiguous ? 1 : 0);
   }
   w.u32(r.textureSlots);
   w.u32(uint32_t(r.textureNames.size()));
@@ -126,7 +127,7 @@ std::optional<ShaderCache::Entry> ShaderCache::decodeEntry(uint64_t key, std::st
   }
   ShaderReflection& r = e.reflection;
   r.uniformBytes = in.u32();
-  for (uint32_t i = 0, n = in.count(13); i < n && in.ok(); ++i) {
+  for (uint32_t i = 0, n = in.count(14); i < n && in.ok(); ++i) {
     UniformMember m;
     m.name = in.str();
     const uint8_t type = in.u8();
@@ -134,6 +135,7 @@ std::optional<ShaderCache::Entry> ShaderCache::decodeEntry(uint64_t key, std::st
     m.type = UniformType(type);
     m.offset = in.u32();
     m.size = in.u32();
+    m.matrixRowsContiguous = in.u8() != 0;
     r.uniforms.push_back(std::move(m));
   }
   r.textureSlots = in.u32();
