@@ -55,6 +55,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/repeat_test.cpp
     gpu/canny_test.cpp
     gpu/motion_blur_test.cpp
+    gpu/matrix_param_test.cpp
     gpu/edges_depth_normal_test.cpp
     gpu/depth_of_field_test.cpp
     gpu/cartoon_test.cpp

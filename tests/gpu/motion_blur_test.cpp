@@ -15,10 +15,12 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_motion_blur.hpp"
 #include "support/compare.hpp"
+#include "support/gpu_backends.hpp"
 #include "support/gpu_fixture.hpp"
 
 namespace postfx::testing {
@@ -251,6 +253,344 @@ TEST_P(MotionBlurTest, ThePlanAsksForVelocity) {
   ASSERT_FALSE(out.ok());
   EXPECT_NE(out.error().message.find("scene:velocity"), std::string::npos) << out.error().describe();
   device().destroyTexture(*t);
+}
+
+// --- motion_blur_velocity: camera motion from depth ------------------------------
+//
+// A camera in the project's clip convention (Vulkan: y down, z in [0, 1], w =
+// view depth; view space x right, y up, +z forward). The "analytic" velocity
+// of a pixel projects the world point its depth names (built from the view
+// and projection, not from the inverse matrix) with both matrices in double.
+// Bounds (measured, printed): the GPU works in fp32, whose ndc and
+// reprojection round at ~2^-24 relative; the image is ≤ 64 px, so velocity
+// errors are ~1e-5 px (bound 2e-3 px, far below what a blur could show).
+
+using reference::Mat4;
+using reference::Vec4;
+
+struct Camera {
+  std::array<double, 3> position{};
+  double yaw = 0, pitch = 0;  // radians: about +y, then about +x
+  double fovY = 1.0, aspect = 1.5, nearZ = 0.1, farZ = 100;
+
+  // View → world rotation R (columns: the camera's right, up, forward).
+  std::array<double, 9> rotation() const {
+    const double cy = std::cos(yaw), sy = std::sin(yaw), cp = std::cos(pitch), sp = std::sin(pitch);
+    // Ry(yaw) · Rx(pitch)
+    return {cy, sy * sp, sy * cp, 0, cp, -sp, -sy, cy * sp, cy * cp};
+  }
+  Mat4 view() const {  // world → view: Rᵀ (x − C)
+    const auto r = rotation();
+    Mat4 v{};
+    for (int i = 0; i < 3; ++i) {
+      double t = 0;
+      for (int k = 0; k < 3; ++k) {
+        v[size_t(4 * i + k)] = r[size_t(3 * k + i)];
+        t -= r[size_t(3 * k + i)] * position[size_t(k)];
+      }
+      v[size_t(4 * i + 3)] = t;
+    }
+    v[15] = 1;
+    return v;
+  }
+  Mat4 projection() const {
+    const double f = 1.0 / std::tan(fovY / 2), a = farZ / (farZ - nearZ);
+    return {f / aspect, 0, 0, 0, 0, -f, 0, 0, 0, 0, a, -a * nearZ, 0, 0, 1, 0};
+  }
+  Mat4 viewProj() const { return reference::multiply(projection(), view()); }
+
+  // The world point (w = 1) at depth d through pixel centre (px, py), or the
+  // direction (w = 0) of the ray when d is not finite and positive.
+  Vec4 worldAt(double px, double py, uint32_t w, uint32_t h, double d) const {
+    const double f = 1.0 / std::tan(fovY / 2);
+    const double nx = 2 * px / w - 1, ny = 2 * py / h - 1;
+    const bool sky = !(d > 0 && std::isfinite(d));
+    const double z = sky ? 1.0 : d;
+    const std::array<double, 3> v = {nx * z * aspect / f, -ny * z / f, z};
+    const auto r = rotation();
+    Vec4 out{0, 0, 0, sky ? 0.0 : 1.0};
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) out[size_t(i)] += r[size_t(3 * i + k)] * v[size_t(k)];
+      if (!sky) out[size_t(i)] += position[size_t(i)];
+    }
+    return out;
+  }
+};
+
+// Analytic velocity of every pixel of `depth` moving from `prev` to `cur`.
+PixelsD analyticVelocity(const PixelsD& depth, const Camera& cur, const Camera& prev) {
+  PixelsD out{depth.width, depth.height, std::vector<double>(depth.rgba.size(), 0.0)};
+  const Mat4 pvp = prev.viewProj();
+  for (uint32_t y = 0; y < depth.height; ++y)
+    for (uint32_t x = 0; x < depth.width; ++x) {
+      const Vec4 p = reference::transform(pvp, cur.worldAt(x + 0.5, y + 0.5, depth.width, depth.height, depth.at(x, y)[0]));
+      double* o = out.at(x, y);
+      o[0] = (2 * (x + 0.5) / depth.width - 1 - p[0] / p[3]) * 0.5 * depth.width;
+      o[1] = (2 * (y + 0.5) / depth.height - 1 - p[1] / p[3]) * 0.5 * depth.height;
+      o[3] = 1;
+    }
+  return out;
+}
+
+// Planes facing the camera at 2, 8 and 40 units (thirds of the width), sky
+// in the top rows (0, −1, NaN, +Inf: every kind of background).
+PixelsD planesScene(uint32_t w, uint32_t h) {
+  PixelsD d{w, h, std::vector<double>(size_t(w) * h * 4, 1.0)};
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      double v = x < w / 3 ? 2.0 : x < 2 * w / 3 ? 8.0 : 40.0;
+      if (y < h / 5) v = (x % 4 == 0) ? 0.0 : (x % 4 == 1) ? -1.0 : (x % 4 == 2) ? std::nan("") : INFINITY;
+      d.at(x, y)[0] = v;
+    }
+  return d;
+}
+
+double maxError(const PixelsD& a, const PixelsD& b, int channels = 2) {
+  double e = 0;
+  for (size_t i = 0; i < a.rgba.size(); i += 4)
+    for (int c = 0; c < channels; ++c) {
+      const double d = std::fabs(a.rgba[i + size_t(c)] - b.rgba[i + size_t(c)]);
+      e = std::max(e, std::isnan(d) ? INFINITY : d);
+    }
+  return e;
+}
+
+double maxMagnitude(const PixelsD& v) {
+  double m = 0;
+  for (size_t i = 0; i < v.rgba.size(); i += 4) m = std::max(m, std::hypot(v.rgba[i], v.rgba[i + 1]));
+  return m;
+}
+
+// Runs motion_blur_velocity with `params` on `device`; depth/velocity optional.
+Image runSceneEffect(Device& device, const ParamOverrides& params, const Image& color, const Image* depth,
+                     const Image* velocity, Format outputFormat) {
+  ChainOptions options;
+  options.outputFormat = outputFormat;
+  Chain chain(device, testRegistry(), options);
+  auto h = chain.insert("motion_blur_velocity", params);
+  EXPECT_TRUE(h.ok()) << h.error().describe();
+  std::vector<TextureHandle> made;
+  auto up = [&](const Image& img) {
+    auto t = device.createTexture({img.width, img.height, img.format});
+    EXPECT_TRUE(t.ok() && device.upload(*t, img.bytes).ok());
+    made.push_back(*t);
+    return *t;
+  };
+  FrameInputs frame{up(color)};
+  if (depth) frame.depth = up(*depth);
+  if (velocity) frame.velocity = up(*velocity);
+  Image out(color.width, color.height, outputFormat);
+  auto o = chain.apply(frame);
+  EXPECT_TRUE(o.ok()) << o.error().describe();
+  if (o.ok()) EXPECT_TRUE(device.download(*o, out.bytes).ok());
+  for (TextureHandle t : made) device.destroyTexture(t);
+  return out;
+}
+
+ParamOverrides depthParams(const Camera& cur, const Camera& prev, const char* source, const char* output) {
+  return {{"source", std::string(source)},
+          {"output", std::string(output)},
+          {"inv_view_proj", reference::inverse(cur.viewProj())},
+          {"prev_view_proj", prev.viewProj()}};
+}
+
+Camera movedCamera() {
+  Camera c;
+  c.position = {0.3, -0.2, 1.0};
+  c.yaw = 0.05, c.pitch = -0.02;
+  return c;
+}
+Camera previousCamera() {
+  Camera c;
+  c.position = {0.22, -0.17, 0.85};
+  c.yaw = 0.035, c.pitch = -0.012;
+  return c;
+}
+
+TEST_P(MotionBlurTest, DepthVelocityMatchesReferenceAndAnalytic) {
+  const uint32_t w = 48, h = 32;
+  const PixelsD depth = planesScene(w, h);
+  const Camera cur = movedCamera(), prev = previousCamera();
+  const Image color = encode(support::photoLike(w, h), Format::RGBA8_UNORM);
+  const Image depthImg = encode(depth, Format::RGBA32F);
+  const PixelsD gpu = decode(runSceneEffect(device(), depthParams(cur, prev, "depth", "velocity"), color, &depthImg,
+                                            nullptr, Format::RGBA32F));
+  const PixelsD ref = reference::cameraVelocityFromDepth(depth, reference::inverse(cur.viewProj()), prev.viewProj());
+  const PixelsD analytic = analyticVelocity(depth, cur, prev);
+  const double eRef = maxError(gpu, ref), eAnalytic = maxError(gpu, analytic), refVsAnalytic = maxError(ref, analytic);
+  std::cout << "  " << GetParam() << " camera velocity (max " << maxMagnitude(analytic) << " px): |gpu − reference| "
+            << eRef << " px, |gpu − analytic| " << eAnalytic << " px, |reference − analytic| " << refVsAnalytic << " px\n";
+  EXPECT_GT(maxMagnitude(analytic), 2.0) << "the test moves the camera visibly";
+  EXPECT_LE(eRef, 2e-3);
+  EXPECT_LE(eAnalytic, 2e-3);
+  EXPECT_LE(refVsAnalytic, 1e-9) << "the double formula is the projection";
+  for (size_t i = 2; i < gpu.rgba.size(); i += 4) ASSERT_EQ(gpu.rgba[i], 0.0) << "z = 0: from depth";
+}
+
+TEST_P(MotionBlurTest, DepthRoundTripUpToNearFarRatio1e5) {
+  // Near, geometric mid and far depths in columns; a small camera move. The
+  // GPU's velocity against the analytic one, and (CPU, fp32 like the shader)
+  // the reconstructed world point against the true one.
+  for (const double ratio : {1e2, 1e3, 1e4, 1e5}) {
+    Camera cur = movedCamera(), prev = previousCamera();
+    cur.nearZ = prev.nearZ = 0.05;
+    cur.farZ = prev.farZ = 0.05 * ratio;
+    const double depths[3] = {cur.nearZ * 1.01, std::sqrt(cur.nearZ * cur.farZ), cur.farZ * 0.99};
+    const uint32_t w = 24, h = 8;
+    PixelsD depth{w, h, std::vector<double>(size_t(w) * h * 4, 1.0)};
+    for (uint32_t y = 0; y < h; ++y)
+      for (uint32_t x = 0; x < w; ++x) depth.at(x, y)[0] = depths[x / 8];
+    const Image depthImg = encode(depth, Format::RGBA32F);
+    const Image color = encode(support::photoLike(w, h), Format::RGBA8_UNORM);
+    const PixelsD gpu = decode(runSceneEffect(device(), depthParams(cur, prev, "depth", "velocity"), color,
+                                              &depthImg, nullptr, Format::RGBA32F));
+    const PixelsD analytic = analyticVelocity(depth, cur, prev);
+    const Mat4 inv = reference::inverse(cur.viewProj());
+    std::cout << "  " << GetParam() << " far/near " << ratio << ":";
+    for (int k = 0; k < 3; ++k) {
+      double eVel = 0, eWorld = 0;
+      for (uint32_t y = 0; y < h; ++y)
+        for (uint32_t x = 8 * uint32_t(k); x < 8 * uint32_t(k) + 8; ++x) {
+          for (int c = 0; c < 2; ++c) eVel = std::max(eVel, std::fabs(gpu.at(x, y)[c] - analytic.at(x, y)[c]));
+          // The shader's reconstruction in fp32.
+          const float d = float(depths[k]);
+          const float nx = 2.0f * (float(x) + 0.5f) / float(w) - 1.0f, ny = 2.0f * (float(y) + 0.5f) / float(h) - 1.0f;
+          float h0[4], h1[4];
+          for (int i = 0; i < 4; ++i) {
+            h0[i] = float(inv[size_t(4 * i)]) * nx + float(inv[size_t(4 * i + 1)]) * ny + float(inv[size_t(4 * i + 3)]);
+            h1[i] = float(inv[size_t(4 * i + 2)]);
+          }
+          const float invD = 1.0f / d, z = (invD - h0[3]) / h1[3];
+          const Vec4 truth = cur.worldAt(x + 0.5, y + 0.5, w, h, depths[k]);
+          double err = 0, len = 0;
+          for (int i = 0; i < 3; ++i) {
+            const double world = double((h0[i] + z * h1[i]) * d);
+            err += (world - truth[size_t(i)]) * (world - truth[size_t(i)]);
+            len += (truth[size_t(i)] - cur.position[size_t(i)]) * (truth[size_t(i)] - cur.position[size_t(i)]);
+          }
+          eWorld = std::max(eWorld, std::sqrt(err / len));
+        }
+      std::cout << " d=" << depths[k] << ": velocity error " << eVel << " px, fp32 world error " << eWorld
+                << " of the distance;";
+      EXPECT_LE(eVel, 2e-3) << "far/near " << ratio << " depth " << depths[k];
+      EXPECT_LE(eWorld, 1e-4) << "far/near " << ratio << " depth " << depths[k];
+    }
+    std::cout << "\n";
+  }
+}
+
+TEST_P(MotionBlurTest, SkyMovesWithTheCameraRotationOnly) {
+  const uint32_t w = 32, h = 16;
+  const PixelsD sky{w, h, std::vector<double>(size_t(w) * h * 4, 0.0)};
+  const Image skyImg = encode(sky, Format::RGBA32F);
+  const Image color = encode(support::photoLike(w, h), Format::RGBA8_UNORM);
+  // A pure translation: the sky stays put.
+  Camera cur = movedCamera(), translated = cur;
+  translated.position = {-3.0, 2.0, -5.0};
+  const PixelsD still = decode(runSceneEffect(device(), depthParams(cur, translated, "depth", "velocity"), color,
+                                              &skyImg, nullptr, Format::RGBA32F));
+  // A rotation (and a translation): the sky moves by the rotation alone.
+  Camera rotated = translated;
+  rotated.yaw += 0.03, rotated.pitch -= 0.02;
+  Camera rotatedOnly = cur;
+  rotatedOnly.yaw = rotated.yaw, rotatedOnly.pitch = rotated.pitch;
+  const PixelsD turned = decode(runSceneEffect(device(), depthParams(cur, rotated, "depth", "velocity"), color,
+                                               &skyImg, nullptr, Format::RGBA32F));
+  const PixelsD analytic = analyticVelocity(sky, cur, rotatedOnly);
+  std::cout << "  " << GetParam() << " sky: translation only max |v| " << maxMagnitude(still)
+            << " px; rotation max |v| " << maxMagnitude(analytic) << " px, error vs rotation only "
+            << maxError(turned, analytic) << " px\n";
+  EXPECT_LE(maxMagnitude(still), 2e-3);
+  EXPECT_GT(maxMagnitude(analytic), 1.0);
+  EXPECT_LE(maxError(turned, analytic), 2e-3);
+}
+
+TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
+  const uint32_t w = 48, h = 32;
+  const PixelsD depth = planesScene(w, h);
+  const Camera cur = movedCamera(), prev = previousCamera();
+  PixelsD buffer{w, h, std::vector<double>(size_t(w) * h * 4, 0.0)};
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      double* v = buffer.at(x, y);
+      const bool drawn = y >= h / 5 && x % 3 != 0;  // geometry, with holes the renderer cleared
+      v[0] = drawn ? 3.0 + 0.1 * x : 77.0, v[1] = drawn ? -2.0 : -55.0, v[2] = drawn ? 1.0 : 0.0, v[3] = 1;
+    }
+  const Image depthImg = encode(depth, Format::RGBA32F), bufferImg = encode(buffer, Format::RGBA32F);
+  const Image color = encode(support::photoLike(w, h), Format::RGBA8_UNORM);
+  const PixelsD both = decode(runSceneEffect(device(), depthParams(cur, prev, "depth_and_buffer", "velocity"), color,
+                                             &depthImg, &bufferImg, Format::RGBA32F));
+  const PixelsD fromDepth = decode(runSceneEffect(device(), depthParams(cur, prev, "depth", "velocity"), color,
+                                                  &depthImg, nullptr, Format::RGBA32F));
+  const PixelsD expected = reference::velocityDepthAndBuffer(fromDepth, buffer);
+  EXPECT_EQ(maxError(both, expected, 4), 0.0) << "buffer where z > 0, the depth pass's value elsewhere, exactly";
+  const PixelsD fromBuffer = decode(runSceneEffect(device(), {{"output", std::string("velocity")}}, color, nullptr,
+                                                   &bufferImg, Format::RGBA32F));
+  for (size_t i = 0; i < fromBuffer.rgba.size(); i += 4) {
+    ASSERT_EQ(fromBuffer.rgba[i], buffer.rgba[i]);
+    ASSERT_EQ(fromBuffer.rgba[i + 2], 1.0) << "source buffer: z = 1";
+  }
+  // The blur with the combined velocity against the reference blur.
+  const Image blurred = runSceneEffect(device(), depthParams(cur, prev, "depth_and_buffer", "blur"), color, &depthImg,
+                                       &bufferImg, Format::RGBA8_UNORM);
+  const PixelsD refVel = reference::velocityDepthAndBuffer(
+      reference::cameraVelocityFromDepth(depth, reference::inverse(cur.viewProj()), prev.viewProj()), buffer);
+  const PixelsD ref = reference::motionBlurVelocity(decode(color), refVel, 8, 1.0, 32.0);
+  const Difference d = compare(blurred, encode(ref, Format::RGBA8_UNORM));
+  std::cout << "  " << GetParam() << " depth_and_buffer blur vs reference: " << describe(d) << "\n";
+  EXPECT_LE(d.maxLsb, 2.0);  // as VelocityMatchesReferenceAndClamps
+}
+
+TEST_P(MotionBlurTest, ThePlanAsksOnlyForWhatTheSourceNeeds) {
+  struct Case {
+    const char* source;
+    bool depth, velocity;
+    size_t passes;
+  } cases[] = {{"buffer", false, true, 1}, {"depth", true, false, 2}, {"depth_and_buffer", true, true, 3}};
+  for (const Case& c : cases) {
+    Chain chain(device(), testRegistry());
+    ASSERT_TRUE(chain.insert("motion_blur_velocity", {{"source", std::string(c.source)}}).ok());
+    auto plan = chain.plan({16, 8, Format::RGBA8_UNORM});
+    ASSERT_TRUE(plan.ok()) << plan.error().describe();
+    EXPECT_EQ(plan->inputs.depth, c.depth) << c.source;
+    EXPECT_EQ(plan->inputs.velocity, c.velocity) << c.source;
+    EXPECT_EQ(plan->passes.size(), c.passes) << c.source << "\n" << plan->describe();
+  }
+  for (const char* output : {"blur", "velocity"}) {
+    Chain chain(device(), testRegistry());
+    ASSERT_TRUE(chain.insert("motion_blur_velocity", {{"shutter", 0.0}, {"output", std::string(output)}}).ok());
+    auto plan = chain.plan({16, 8, Format::RGBA8_UNORM});
+    ASSERT_TRUE(plan.ok());
+    EXPECT_EQ(plan->passes.empty(), std::string(output) == "blur")
+        << "shutter 0 culls the blur, never the velocity output";
+  }
+}
+
+// GL (both paths) = Vulkan for the reconstruction: fp32 evaluation order may
+// differ between the SPIR-V and GLSL paths, so bounded (1e-4 px), not exact.
+TEST(CrossBackendMotionBlurVelocity, DepthVelocityGlMatchesVulkan) {
+  const uint32_t w = 48, h = 32;
+  const PixelsD depth = planesScene(w, h);
+  const Image depthImg = encode(depth, Format::RGBA32F);
+  const Image color = encode(support::photoLike(w, h), Format::RGBA8_UNORM);
+  const ParamOverrides params = depthParams(movedCamera(), previousCamera(), "depth", "velocity");
+  TestBackend& vk = sharedBackend("vulkan");
+  DebugMessageGuard vkGuard(vk);
+  const PixelsD a = decode(runSceneEffect(vk.device(), params, color, &depthImg, nullptr, Format::RGBA32F));
+  const Image blurA = runSceneEffect(vk.device(), depthParams(movedCamera(), previousCamera(), "depth", "blur"), color,
+                                     &depthImg, nullptr, Format::RGBA8_UNORM);
+  for (const std::string gl : {"glspirv", "glglsl"}) {
+    TestBackend& other = sharedBackend(gl);
+    DebugMessageGuard glGuard(other);
+    const PixelsD b = decode(runSceneEffect(other.device(), params, color, &depthImg, nullptr, Format::RGBA32F));
+    const Image blurB = runSceneEffect(other.device(), depthParams(movedCamera(), previousCamera(), "depth", "blur"),
+                                       color, &depthImg, nullptr, Format::RGBA8_UNORM);
+    const Difference d = compare(blurB, blurA);
+    std::cout << "  [cross] " << gl << " depth velocity max |Δ| " << maxError(a, b) << " px vs vulkan; blur "
+              << describe(d) << "\n";
+    EXPECT_LE(maxError(a, b), 1e-4);
+    EXPECT_LE(d.maxLsb, 1.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, MotionBlurTest, ::testing::ValuesIn(backendNames()), backendParamName);

@@ -80,3 +80,81 @@ PixelsD motionBlurVelocity(const PixelsD& in, const PixelsD& velocity, int sampl
 }
 
 }  // namespace postfx::reference
+
+namespace postfx::reference {
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < 4; ++k) r[size_t(4 * i + j)] += a[size_t(4 * i + k)] * b[size_t(4 * k + j)];
+  return r;
+}
+
+Vec4 transform(const Mat4& m, const Vec4& v) {
+  Vec4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 4; ++k) r[size_t(i)] += m[size_t(4 * i + k)] * v[size_t(k)];
+  return r;
+}
+
+Mat4 inverse(const Mat4& m) {
+  double a[4][8];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 8; ++j) a[i][j] = j < 4 ? m[size_t(4 * i + j)] : (j - 4 == i ? 1.0 : 0.0);
+  for (int c = 0; c < 4; ++c) {
+    int pivot = c;
+    for (int r = c + 1; r < 4; ++r)
+      if (std::fabs(a[r][c]) > std::fabs(a[pivot][c])) pivot = r;
+    for (int j = 0; j < 8; ++j) std::swap(a[c][j], a[pivot][j]);
+    const double d = a[c][c];
+    for (int j = 0; j < 8; ++j) a[c][j] /= d;
+    for (int r = 0; r < 4; ++r) {
+      if (r == c) continue;
+      const double f = a[r][c];
+      for (int j = 0; j < 8; ++j) a[r][j] -= f * a[c][j];
+    }
+  }
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) r[size_t(4 * i + j)] = a[i][j + 4];
+  return r;
+}
+
+PixelsD cameraVelocityFromDepth(const PixelsD& depth, const Mat4& inv, const Mat4& prev) {
+  PixelsD out{depth.width, depth.height, std::vector<double>(depth.rgba.size(), 0.0)};
+  for (uint32_t y = 0; y < depth.height; ++y)
+    for (uint32_t x = 0; x < depth.width; ++x) {
+      const double d = depth.at(x, y)[0];
+      const double ndcX = 2.0 * (x + 0.5) / depth.width - 1.0, ndcY = 2.0 * (y + 0.5) / depth.height - 1.0;
+      const double invD = (d > 0 && std::isfinite(d)) ? 1.0 / d : 0.0;
+      const Vec4 h0 = transform(inv, {ndcX, ndcY, 0.0, 1.0});
+      const Vec4 h1 = transform(inv, {0.0, 0.0, 1.0, 0.0});
+      const double z = (invD - h0[3]) / h1[3];
+      Vec4 h{};
+      for (size_t k = 0; k < 4; ++k) h[k] = h0[k] + z * h1[k];
+      h[3] = invD;
+      const Vec4 p = transform(prev, h);
+      double* o = out.at(x, y);
+      if (p[3] > 0) {
+        o[0] = (ndcX - p[0] / p[3]) * 0.5 * depth.width;
+        o[1] = (ndcY - p[1] / p[3]) * 0.5 * depth.height;
+      }
+      o[3] = 1.0;
+    }
+  return out;
+}
+
+PixelsD velocityDepthAndBuffer(const PixelsD& fromDepth, const PixelsD& buffer) {
+  PixelsD out = fromDepth;
+  for (size_t i = 0; i < out.rgba.size(); i += 4) {
+    const bool drawn = buffer.rgba[i + 2] > 0;
+    out.rgba[i] = drawn ? buffer.rgba[i] : fromDepth.rgba[i];
+    out.rgba[i + 1] = drawn ? buffer.rgba[i + 1] : fromDepth.rgba[i + 1];
+    out.rgba[i + 2] = drawn ? 1.0 : 0.0;
+    out.rgba[i + 3] = 1.0;
+  }
+  return out;
+}
+
+}  // namespace postfx::reference

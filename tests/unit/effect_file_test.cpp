@@ -300,7 +300,7 @@ Result<CompiledShader> compileMatrixShader(const std::string& declaration,
 TEST(LinkEffect, Float4x4MembersAreReflectedWithTheirLayout) {
   // HLSL's default column_major keeps m's columns contiguous, row_major its rows;
   // GLSL's default (column-major) keeps M's columns. The GPU test
-  // (tests/gpu/motion_blur_test.cpp, MatrixParameter) checks the maths.
+  // (tests/gpu/matrix_param_test.cpp) checks the maths.
   struct Case {
     std::string declaration;
     ShaderLanguage language;
