@@ -3,7 +3,10 @@
 // frames, and their hard cases: the feedback ghost reaches exactly 0 on
 // black within its bound (the thesis's 8-bit trap shown to stall by the
 // reference), a NaN pixel lasts one frame, zero velocity is the identity
-// bit for bit, velocities are clamped, the plan asks for scene:velocity.
+// bit for bit, velocities are clamped, the plan asks for scene:velocity;
+// camera motion reconstructed from depth (source depth, depth_and_buffer)
+// against the double reference and an analytic reprojection, near/far up to
+// 1e5, sky = rotation only, the plan per source, GL = Vulkan.
 //
 // Tolerances: RGBA8 1 LSB (fp32 arithmetic, one rounding at the write; the
 // accumulation ring's rgba16f copies add ≤ 2^-12 relative, 0.06 LSB);
@@ -263,7 +266,8 @@ TEST_P(MotionBlurTest, ThePlanAsksForVelocity) {
 // and projection, not from the inverse matrix) with both matrices in double.
 // Bounds (measured, printed): the GPU works in fp32, whose ndc and
 // reprojection round at ~2^-24 relative; the image is ≤ 64 px, so velocity
-// errors are ~1e-5 px (bound 2e-3 px, far below what a blur could show).
+// errors measure ≤ 4e-5 px (bound 2e-4 px, far below what a blur could show;
+// the blur's own sample positions are quantised to 1/256 px by the sampler).
 
 using reference::Mat4;
 using reference::Vec4;
@@ -421,8 +425,8 @@ TEST_P(MotionBlurTest, DepthVelocityMatchesReferenceAndAnalytic) {
   std::cout << "  " << GetParam() << " camera velocity (max " << maxMagnitude(analytic) << " px): |gpu − reference| "
             << eRef << " px, |gpu − analytic| " << eAnalytic << " px, |reference − analytic| " << refVsAnalytic << " px\n";
   EXPECT_GT(maxMagnitude(analytic), 2.0) << "the test moves the camera visibly";
-  EXPECT_LE(eRef, 2e-3);
-  EXPECT_LE(eAnalytic, 2e-3);
+  EXPECT_LE(eRef, 2e-4);
+  EXPECT_LE(eAnalytic, 2e-4);
   EXPECT_LE(refVsAnalytic, 1e-9) << "the double formula is the projection";
   for (size_t i = 2; i < gpu.rgba.size(); i += 4) ASSERT_EQ(gpu.rgba[i], 0.0) << "z = 0: from depth";
 }
@@ -500,9 +504,9 @@ TEST_P(MotionBlurTest, SkyMovesWithTheCameraRotationOnly) {
   std::cout << "  " << GetParam() << " sky: translation only max |v| " << maxMagnitude(still)
             << " px; rotation max |v| " << maxMagnitude(analytic) << " px, error vs rotation only "
             << maxError(turned, analytic) << " px\n";
-  EXPECT_LE(maxMagnitude(still), 2e-3);
+  EXPECT_LE(maxMagnitude(still), 2e-4);
   EXPECT_GT(maxMagnitude(analytic), 1.0);
-  EXPECT_LE(maxError(turned, analytic), 2e-3);
+  EXPECT_LE(maxError(turned, analytic), 2e-4);
 }
 
 TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
@@ -522,12 +526,13 @@ TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
                                              &depthImg, &bufferImg, Format::RGBA32F));
   const PixelsD fromDepth = decode(runSceneEffect(device(), depthParams(cur, prev, "depth", "velocity"), color,
                                                   &depthImg, nullptr, Format::RGBA32F));
-  const PixelsD expected = reference::velocityDepthAndBuffer(fromDepth, buffer);
+  const PixelsD bufferAsStored = decode(bufferImg);  // fp32
+  const PixelsD expected = reference::velocityDepthAndBuffer(fromDepth, bufferAsStored);
   EXPECT_EQ(maxError(both, expected, 4), 0.0) << "buffer where z > 0, the depth pass's value elsewhere, exactly";
   const PixelsD fromBuffer = decode(runSceneEffect(device(), {{"output", std::string("velocity")}}, color, nullptr,
                                                    &bufferImg, Format::RGBA32F));
   for (size_t i = 0; i < fromBuffer.rgba.size(); i += 4) {
-    ASSERT_EQ(fromBuffer.rgba[i], buffer.rgba[i]);
+    ASSERT_EQ(fromBuffer.rgba[i], bufferAsStored.rgba[i]);
     ASSERT_EQ(fromBuffer.rgba[i + 2], 1.0) << "source buffer: z = 1";
   }
   // The blur with the combined velocity against the reference blur.
