@@ -20,6 +20,8 @@ add_library(postfx_core_base STATIC
   src/effects/effect_description.cpp
   src/effects/effect_link.cpp
   src/effects/generators.cpp
+  src/effects/noise_maps.cpp
+  src/effects/resource_description.cpp
   src/effects/registry.cpp
   src/effects/shader_cache.cpp
   src/effects/shader_cache_file.cpp

@@ -27,7 +27,7 @@ const char* kBlurLike = R"({
 std::vector<float> taps(const EffectDescription& e, double sigma, int quality, int sampling) {
   std::vector<ParamComponents> values = {{sigma}, {double(quality)}, {double(sampling)}};
   std::vector<float> rgba(size_t(e.resources[0].width) * 4, -1.0f);
-  findGenerator("gaussian_taps")->generate(e, values, rgba);
+  findGenerator("gaussian_taps")->generate(e, e.resources[0], values, rgba);
   return rgba;
 }
 

@@ -22,15 +22,21 @@ inline constexpr const char* kEffectFileExtension = ".pfx";
 
 // A texture the library generates for an effect from its parameters (e.g. the
 // sepia tone lookup). `generator` names a function in generators.hpp.
-// The texture is width × 1 texels of `format`: RGBA16F (the default) or
-// RGBA32F (optional .pfx key "format": "rgba32f", for data that needs fp32,
-// e.g. blur tap weights and sub-texel offsets). The generator always writes
-// floats; the chain converts them to the format on upload.
+// The texture is width × height texels (height 1 for the 1D lookups; 2D only
+// for the map generators) of `format`: RGBA16F (the default) or RGBA32F
+// (optional .pfx key "format": "rgba32f", for data that needs fp32, e.g. blur
+// tap weights and sub-texel offsets). The generator always writes floats; the
+// chain converts them to the format on upload. period / octaves / seed are
+// the noise generators' settings (generators.hpp), checked at load.
 struct ResourceDesc {
   std::string name;
   std::string generator;
   uint32_t width = 256;
+  uint32_t height = 1;
   Format format = Format::RGBA16F;  // RGBA16F or RGBA32F only
+  uint32_t period = 4;   // lattice cells across the map at the first octave
+  uint32_t octaves = 1;  // octave o has period · 2^o cells, amplitude 2^-o
+  uint32_t seed = 0;
 };
 
 struct PassInputDesc {

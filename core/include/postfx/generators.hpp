@@ -3,6 +3,7 @@
 // when the effect is inserted and again whenever a parameter it reads changes.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -14,12 +15,67 @@ struct Generator {
   const char* name;
   // Parameters the generator reads (by name); all must be declared by the effect.
   std::span<const char* const> params;
-  // Fills `rgba` (4 floats per texel, width texels) from the parameter values.
-  void (*generate)(const EffectDescription& effect, std::span<const ParamComponents> values,
-                   std::span<float> rgba);
+  // Fills `rgba` (4 floats per texel, row-major, row 0 on top: width × height
+  // texels of `resource`) from the parameter values.
+  void (*generate)(const EffectDescription& effect, const ResourceDesc& resource,
+                   std::span<const ParamComponents> values, std::span<float> rgba);
+  // 2D maps (any height); the 1D lookups need height 1.
+  bool twoDimensional = false;
+  // Reads the resource's period / octaves / seed (others refuse those keys).
+  bool noiseSettings = false;
 };
 
 const Generator* findGenerator(std::string_view name);
+
+// Resource size limits (checked when the effect file is parsed).
+inline constexpr uint32_t kMaxResourceSide = 4096;
+inline constexpr uint64_t kMaxResourceTexels = uint64_t(1) << 20;
+inline constexpr uint32_t kMaxNoiseOctaves = 8;
+
+// ---- 2D maps (tileable where noted). All are computed from integers, + − × ÷
+// and sqrt in IEEE double, then rounded to the resource format, so every
+// platform and backend gets the same texels.
+//
+// Lattice hash: mix(h) = lowbias32 (h ^= h >> 16; h *= 0x7feb352d;
+// h ^= h >> 15; h *= 0x846ca68b; h ^= h >> 16; all uint32). The lattice value
+// of cell corner (i, j) of channel c at octave o is
+//   L = (mix(i + mix(j + mix(c + 4·o + mix(seed)))) >> 8) / 2^24   in [0, 1).
+double latticeValue(uint32_t i, uint32_t j, uint32_t channel, uint32_t octave, uint32_t seed);
+//
+// Periodic value noise of channel c at integer texel (x, y) of a W × H map
+// (x, y may be any integer; the map repeats with period W, H): octave o has
+// P = period · 2^o lattice cells per axis (P must divide W and H), cell size
+// cw = W / P, ch = H / P; i = floor(x / cw), fx = (x − i·cw) / cw (texel x
+// sits on lattice column i when fx = 0), s(f) = f²(3 − 2f), corners wrapped
+// mod P; v_o = bilerp of the four corners by (s(fx), s(fy)); the texel is
+// Σ_o 2^-o · v_o / Σ_o 2^-o, in [0, 1).
+double periodicNoise(int64_t x, int64_t y, uint32_t channel, const ResourceDesc& r);
+//
+// "noise": four independent periodic value-noise fields, channels 0..3 in
+// R, G, B, A (values in [0, 1)). Settings: width, height, period, octaves, seed.
+// "perturbation": the same fields as offsets in [-1, 1): texel = 2·noise − 1,
+// two 2D offset fields (R, G) and (B, A). Needs a float format (negative values).
+//
+// "fire_base" (no settings but the size): the flame shape. With
+// u = (x + ½)/W, h = 1 − (y + ½)/H (height above the base: 0 at the bottom
+// row, 1 at the top), d = |2u − 1| and half-width w = 1 − 0.9·h:
+//   I = max(0, 1 − (d/w)²) · (1 − h),
+//   texel = (sat(3I), sat(3I − 1), sat(3I − 2), I)   (black → red → yellow → white).
+void fireBaseTexel(uint32_t x, uint32_t y, uint32_t width, uint32_t height, double rgba[4]);
+//
+// "sphere_env" (no settings but the size): a procedural studio/sky sphere map
+// (the classic sphere-map layout: texel (s, t) is the reflection off a unit
+// sphere seen from +z). With sx = 2(x + ½)/W − 1, sy = 1 − 2(y + ½)/H,
+// (sx, sy) scaled onto the unit circle where r² = sx² + sy² > 1, nz = √(1 − r²):
+// R = (2·nz·sx, 2·nz·sy, 2·nz² − 1). Colour of direction R (linear, HDR):
+//   Ry ≥ 0: lerp((0.9, 0.9, 0.95), (0.2, 0.4, 0.9), Ry)   sky, horizon → zenith
+//   Ry < 0: lerp((0.35, 0.3, 0.25), (0.1, 0.08, 0.06), −Ry)  ground
+//   + 4 · sat((Ry − 0.8) · 10)                              overhead light strip
+//   + 3 · sat((Rx − 0.75) · 8) · sat((0.4 − |Ry|) · 8)      softbox on the right
+// A = 1. A shader looks direction R up at s = Rx/m + ½, t = Ry/m + ½,
+// m = 2√(Rx² + Ry² + (Rz + 1)²), texture coordinate (s, 1 − t).
+void sphereEnvDirection(double rx, double ry, double rz, double rgb[3]);
+void sphereEnvTexel(uint32_t x, uint32_t y, uint32_t width, uint32_t height, double rgba[4]);
 
 // "gaussian_taps" (the gaussian_blur effect; reads sigma, quality, sampling):
 // one side of a symmetric 1D kernel of radius ceil(k·σ) (k = 3 or 4 by

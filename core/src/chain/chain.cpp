@@ -118,7 +118,7 @@ Result<size_t> Chain::resolvePosition(const Position& where) const {
 Status Chain::prepareResources(Instance& inst) {
   for (auto& r : inst.resources) {
     if (!r.dirty) continue;
-    r.generator->generate(inst.def->desc, inst.values, r.texels);
+    r.generator->generate(inst.def->desc, inst.def->desc.resources[size_t(&r - inst.resources.data())], inst.values, r.texels);
     if (r.format == Format::RGBA32F) {
       std::memcpy(r.upload.data(), r.texels.data(), r.texels.size() * sizeof(float));
     } else {
@@ -226,9 +226,9 @@ Result<std::unique_ptr<Chain::Instance>> Chain::instantiate(std::shared_ptr<cons
     Instance::Resource res;
     res.generator = findGenerator(r.generator);
     res.format = r.format;
-    res.texels.assign(size_t(r.width) * 4, 0.0f);
-    res.upload.assign(size_t(r.width) * bytesPerPixel(r.format), 0);
-    auto tex = device_.createTexture({r.width, 1, r.format});
+    res.texels.assign(size_t(r.width) * r.height * 4, 0.0f);
+    res.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
+    auto tex = device_.createTexture({r.width, r.height, r.format});
     if (!tex) return fail(tex.error());
     res.texture = *tex;
     inst->resources.push_back(std::move(res));

@@ -132,7 +132,7 @@ Result<std::unique_ptr<Chain::Program>> Chain::buildProgram(const TextureDesc& i
       case ExecInput::Kind::Value: return valueDesc[in.index];
       case ExecInput::Kind::Resource: {
         const auto& r = inst.def->desc.resources[in.index];
-        return {r.width, 1, r.format};
+        return {r.width, r.height, r.format};
       }
       case ExecInput::Kind::Scene: return currentDesc;
       case ExecInput::Kind::Previous: return currentDesc;

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "effects/json_locations.hpp"
+#include "effects/resource_description.hpp"
 #include "postfx/effect.hpp"
 
 namespace postfx {
@@ -328,27 +329,10 @@ class Parser {
       for (const auto& [key, value] : res.items()) {
         const std::string rp = "/resources/" + key;
         if (!value.is_object()) return error(rp, "a resource must be an object");
-        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width", "format"}));
-        ResourceDesc r;
-        r.name = key;
-        auto g = string(value, rp, "generator", true);
-        if (!g) return g.error();
-        r.generator = *g;
-        if (value.contains("width")) {
-          const json& w = value["width"];
-          if (!w.is_number_integer() || w.get<int64_t>() < 2 || w.get<int64_t>() > 4096)
-            return error(rp + "/width", "width must be an integer in [2, 4096]");
-          r.width = uint32_t(w.get<int64_t>());
-        }
-        if (value.contains("format")) {
-          auto f = string(value, rp, "format", true);
-          if (!f) return f.error();
-          const auto format = parseFormat(*f);
-          if (format != Format::RGBA16F && format != Format::RGBA32F)
-            return error(rp + "/format", "a resource's format must be 'rgba16f' or 'rgba32f', not '" + *f + "'");
-          r.format = *format;
-        }
-        e.resources.push_back(std::move(r));
+        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width", "height", "format", "period", "octaves", "seed"}));
+        auto r = parseResource(key, value, rp, [this](const std::string& at, const std::string& message) { return error(at, message); });
+        if (!r) return r.error();
+        e.resources.push_back(std::move(*r));
       }
     }
     if (!root.contains("passes") || !root["passes"].is_array() || root["passes"].empty())

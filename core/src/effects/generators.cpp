@@ -17,7 +17,8 @@ int paramIndex(const EffectDescription& e, const char* name) {
 
 constexpr const char* kSepiaParams[] = {"i", "q"};
 
-void sepiaLut(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
+void sepiaLut(const EffectDescription& e, const ResourceDesc&, std::span<const ParamComponents> values,
+              std::span<float> rgba) {
   const double i = values[size_t(paramIndex(e, "i"))][0];
   const double q = values[size_t(paramIndex(e, "q"))][0];
   const size_t width = rgba.size() / 4;
@@ -35,7 +36,8 @@ constexpr const char* kGaussianParams[] = {"sigma", "quality", "sampling"};
 
 // Gaussian tap table (layout in generators.hpp). All arithmetic in double;
 // the table is stored as fp32 (the effect declares its resource rgba32f).
-void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
+void gaussianTaps(const EffectDescription& e, const ResourceDesc&, std::span<const ParamComponents> values,
+                  std::span<float> rgba) {
   // With an optional "downsample" parameter (enum of factors) the blur runs
   // at 1/factor resolution, so the kernel shrinks by the same factor.
   const int downsample = paramIndex(e, "downsample");
@@ -86,7 +88,8 @@ void gaussianTaps(const EffectDescription& e, std::span<const ParamComponents> v
 constexpr const char* kCelParams[] = {"levels"};
 
 // Cel-shading steps (layout in generators.hpp).
-void celSteps(const EffectDescription& e, std::span<const ParamComponents> values, std::span<float> rgba) {
+void celSteps(const EffectDescription& e, const ResourceDesc&, std::span<const ParamComponents> values,
+              std::span<float> rgba) {
   const size_t width = rgba.size() / 4;
   for (size_t k = 0; k < width; ++k) {
     const double q = celStepEntry(k, width, int(values[size_t(paramIndex(e, "levels"))][0]));
@@ -95,10 +98,38 @@ void celSteps(const EffectDescription& e, std::span<const ParamComponents> value
   }
 }
 
+void noiseMap(const EffectDescription&, const ResourceDesc& r, std::span<const ParamComponents>, std::span<float> rgba) {
+  for (uint32_t y = 0; y < r.height; ++y)
+    for (uint32_t x = 0; x < r.width; ++x)
+      for (uint32_t c = 0; c < 4; ++c) rgba[(size_t(y) * r.width + x) * 4 + c] = float(periodicNoise(x, y, c, r));
+}
+
+void perturbationMap(const EffectDescription&, const ResourceDesc& r, std::span<const ParamComponents>,
+                     std::span<float> rgba) {
+  for (uint32_t y = 0; y < r.height; ++y)
+    for (uint32_t x = 0; x < r.width; ++x)
+      for (uint32_t c = 0; c < 4; ++c)
+        rgba[(size_t(y) * r.width + x) * 4 + c] = float(2.0 * periodicNoise(x, y, c, r) - 1.0);
+}
+
+template <void (*Texel)(uint32_t, uint32_t, uint32_t, uint32_t, double*)>
+void texelMap(const EffectDescription&, const ResourceDesc& r, std::span<const ParamComponents>, std::span<float> rgba) {
+  for (uint32_t y = 0; y < r.height; ++y)
+    for (uint32_t x = 0; x < r.width; ++x) {
+      double t[4];
+      Texel(x, y, r.width, r.height, t);
+      for (int c = 0; c < 4; ++c) rgba[(size_t(y) * r.width + x) * 4 + size_t(c)] = float(t[c]);
+    }
+}
+
 const Generator kGenerators[] = {
     {"sepia_tone", kSepiaParams, sepiaLut},
     {"gaussian_taps", kGaussianParams, gaussianTaps},
     {"cel_steps", kCelParams, celSteps},
+    {"noise", {}, noiseMap, true, true},
+    {"perturbation", {}, perturbationMap, true, true},
+    {"fire_base", {}, texelMap<fireBaseTexel>, true, false},
+    {"sphere_env", {}, texelMap<sphereEnvTexel>, true, false},
 };
 
 }  // namespace
