@@ -61,10 +61,14 @@ float4 main(float4 position : SV_Position) : SV_Target {
 float4 scene_emitters(float4 position : SV_Position) : SV_Target {
   const int2 p = int2(position.xy);
   const float4 c = source.Load(int3(p, 0));
-  const int last = int(pfx_input_size.y) - 1;
-  [loop] for (int k = 0; k < height && p.y + k <= last; ++k) {
-    const float e = scene_masks.Load(int3(p.x, p.y + k, 0)).b;
-    if (e > 0.0) return burn(position.xy, c, 0.5, float(k) / float(height), saturate(e));
+  // The nearest emitter below (k = -1: none). No return inside the loop:
+  // the GLSL path warns about what it generates for one.
+  const int steps = min(height, int(pfx_input_size.y) - p.y);
+  int found = -1;
+  float e = 0.0;
+  [loop] for (int k = 0; k < steps && found < 0; ++k) {
+    e = scene_masks.Load(int3(p.x, p.y + k, 0)).b;
+    if (e > 0.0) found = k;
   }
-  return c;
+  return found < 0 ? c : burn(position.xy, c, 0.5, float(found) / float(height), saturate(e));
 }
