@@ -118,8 +118,9 @@ class PerturbationTest : public BackendTest {
 };
 
 TEST_P(PerturbationTest, HeatShimmerMatchesReference) {
-  const Image in = encode(withHeatMask(support::photoLike(96, 64)), Format::RGBA8_UNORM);
-  const Scene scene = makeScene(96, 64);
+  for (const auto [w, h] : {std::pair{97u, 61u}, std::pair{1u, 1u}}) {
+  const Image in = encode(withHeatMask(support::photoLike(w, h)), Format::RGBA8_UNORM);
+  const Scene scene = makeScene(w, h);
   const PixelsD masks = decode(scene.masks);
   for (const double time : {0.0, 0.37, 2.5}) {
     for (const char* mask : {"alpha", "none", "scene"}) {
@@ -128,9 +129,10 @@ TEST_P(PerturbationTest, HeatShimmerMatchesReference) {
       rp.mask = mask;
       rp.amount = 4.0;
       const Difference d = compare(gpu, encode(reference::heatShimmer(decode(in), rp, time, &masks), Format::RGBA8_UNORM));
-      std::cout << "  t=" << time << " mask " << mask << ": " << describe(d) << "\n";
+      std::cout << "  " << w << "x" << h << " t=" << time << " mask " << mask << ": " << describe(d) << "\n";
       EXPECT_LE(d.maxLsb, 2.0) << describe(d);
     }
+  }
   }
 }
 
