@@ -96,11 +96,13 @@ class Measured {
     const SceneImages* scene = nullptr;
     for (auto [needed, slot, name] : {std::tuple{plan->inputs.depth, &m->depth_, "depth"},
                                       std::tuple{plan->inputs.normals, &m->normals_, "normals"},
-                                      std::tuple{plan->inputs.velocity, &m->velocity_, "velocity"}}) {
+                                      std::tuple{plan->inputs.velocity, &m->velocity_, "velocity"},
+                                      std::tuple{plan->inputs.masks, &m->masks_, "masks"}}) {
       if (!needed) continue;
       if (scene == nullptr) scene = &sceneImages(size);
       const Image& buffer = name == std::string_view("depth")     ? scene->depth
                             : name == std::string_view("normals") ? scene->normals
+                            : name == std::string_view("masks")   ? scene->masks
                                                                   : scene->velocity;
       auto t = device.createTexture({buffer.width, buffer.height, buffer.format});
       if (!t) return context(std::string("scene ") + name, t.error());
@@ -116,14 +118,14 @@ class Measured {
   ~Measured() {
     probe_.reset();
     chain_.reset();
-    for (TextureHandle t : {input_, depth_, normals_, velocity_})
+    for (TextureHandle t : {input_, depth_, normals_, velocity_, masks_})
       if (t) device_.destroyTexture(t);
   }
 
   // One frame: apply (records and submits), probe, 1×1 download (waits).
   Status frame() {
     const double time = double(frames_++) * kFrameDt;
-    auto out = chain_->apply({input_, time, kFrameDt, depth_, normals_, velocity_});
+    auto out = chain_->apply({input_, time, kFrameDt, depth_, normals_, velocity_, masks_});
     if (!out) return context("apply", out.error());
     auto probe = probe_->apply({*out, time, kFrameDt});
     if (!probe) return context("sync probe apply", probe.error());
@@ -137,7 +139,7 @@ class Measured {
   explicit Measured(Device& device) : device_(device) {}
 
   Device& device_;
-  TextureHandle input_, depth_, normals_, velocity_;
+  TextureHandle input_, depth_, normals_, velocity_, masks_;
   std::unique_ptr<Chain> chain_;
   std::unique_ptr<Chain> probe_;
   std::array<uint8_t, 4> texel_{};

@@ -12,15 +12,19 @@ const SceneImages& sceneImages(Size size) {
   if (!fresh) return it->second;
   const uint32_t w = size.width, h = size.height;
   PixelsD depth{w, h, std::vector<double>(size_t(w) * h * 4, 0.0)};
-  PixelsD normals = depth, velocity = depth;
+  PixelsD normals = depth, velocity = depth, masks = depth;
   const double horizon = h / 6.0;
   for (uint32_t y = 0; y < h; ++y)
     for (uint32_t x = 0; x < w; ++x) {
       double* d = depth.at(x, y);
       double* n = normals.at(x, y);
       double* v = velocity.at(x, y);
+      double* m = masks.at(x, y);
       const bool box = x > w * 0.35 && x < w * 0.6 && y > h * 0.3 && y < h * 0.8;
+      m[0] = y > h * 0.85 ? 1.0 : 0.0;                                 // heat
+      m[2] = (y > h * 0.8 && y < h * 0.83 && x > w * 0.4 && x < w * 0.5) ? 1.0 : 0.0;  // fire
       if (box) {
+        m[1] = 1.0;                                                      // glass
         const bool side = x > w * 0.52;  // a crease between the box's front and its side
         d[0] = 3.0 + (side ? (x - w * 0.52) / w * 4.0 : 0.0);
         n[0] = side ? 0.6 : 0.0, n[2] = side ? 0.8 : 1.0;
@@ -32,9 +36,10 @@ const SceneImages& sceneImages(Size size) {
       } else {
         v[0] = 4.0;  // sky: depth 0, normal 0
       }
-      d[3] = n[3] = v[3] = 1.0;
+      d[3] = n[3] = v[3] = m[3] = 1.0;
     }
-  it->second = {encode(depth, Format::RGBA32F), encode(normals, Format::RGBA16F), encode(velocity, Format::RGBA16F)};
+  it->second = {encode(depth, Format::RGBA32F), encode(normals, Format::RGBA16F), encode(velocity, Format::RGBA16F),
+                encode(masks, Format::RGBA8_UNORM)};
   return it->second;
 }
 

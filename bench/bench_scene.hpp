@@ -14,6 +14,7 @@ struct SceneImages {
   Image depth;     // RGBA32F, .r = linear view depth (0 = sky)
   Image normals;   // RGBA16F, .xyz = unit normal
   Image velocity;  // RGBA16F, .xy = motion in pixels (camera pan, the box moving faster)
+  Image masks;     // RGBA8, r heat (a band of ground), g plasma glass (the box), b fire (a strip below it)
 };
 
 const SceneImages& sceneImages(Size size);

@@ -7,13 +7,16 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 
 #include "app/demo_args.hpp"
+#include "postfx/color.hpp"
 #include "app/demo_runs.hpp"
 #include "app/demo_session.hpp"
 #include "render/demo_backend.hpp"
@@ -192,6 +195,67 @@ TEST_P(DemoSceneTest, StillSceneAndCameraGiveZeroVelocity) {
   EXPECT_GT(drawn, size_t(kW) * kH / 4);
 }
 
+std::array<double, 16> rowMajor(const glm::dmat4& m) {
+  std::array<double, 16> a{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) a[size_t(r * 4 + c)] = m[c][r];  // glm indexes [column][row]
+  return a;
+}
+
+// Camera motion reconstructed from depth (motion_blur_velocity, source =
+// depth, output = velocity) against the renderer's velocity buffer, on the
+// bundled scene frozen in place under its moving camera: the two compute the
+// same motion two ways (the renderer from both frames' vertices and matrices,
+// the effect from this frame's depth and the two view-projections).
+// Bound: both are stored in RGBA16F (one truncated fp16 step each: |v| 2^-10)
+// plus the reconstruction's fp32 error (3e-5 px measured by the effect's own
+// tests): |error| <= |v| 2^-9 + 1e-3 px.
+TEST_P(DemoSceneTest, CameraVelocityFromDepthMatchesTheBuffer) {
+  auto made = FrameBuilder::create(bundledScene());
+  ASSERT_TRUE(made.ok()) << made.error().describe();
+  ASSERT_TRUE(backend_->setScene(made->renderScene()).ok());
+  FrameDesc frame;
+  const double t = 2.0, dt = 1.0 / 10.0;  // a long step: a few pixels of camera motion
+  made->frame(t, dt, optionsFor(true, false), frame);
+  const glm::dmat4 viewProj(viewProjOf(frame.proj, frame.view));
+  Chain chain(backend_->device(), registry_);
+  auto h = chain.insert("motion_blur_velocity",
+                        {{"source", std::string("depth")},
+                         {"output", std::string("velocity")},
+                         {"inv_view_proj", rowMajor(glm::inverse(viewProj))},
+                         {"prev_view_proj", rowMajor(glm::dmat4(frame.prevViewProj))}});
+  ASSERT_TRUE(h.ok()) << h.error().describe();
+  const BufferSet buffers{true, false, true, false};  // depth for the effect, velocity to compare
+  auto result = backend_->frame(frame, buffers, kW, kH, chain, t, dt);
+  ASSERT_TRUE(result.ok()) << result.error().describe();
+  ASSERT_EQ(result->outputFormat, Format::RGBA16F);
+  std::vector<uint8_t> bytes(size_t(kW) * kH * 8);
+  ASSERT_TRUE(backend_->device().download(result->output, bytes).ok());
+  std::vector<float> buffer;
+  ASSERT_TRUE(backend_->readBuffer(demo::SceneBuffer::Velocity, buffer).ok());
+  size_t compared = 0;
+  double worst = 0.0, fastest = 0.0;
+  for (size_t i = 0; i < size_t(kW) * kH; ++i) {
+    if (buffer[i * 4 + 2] != 1.0f) continue;  // sky: the buffer has no motion to compare
+    uint16_t hx, hy;
+    std::memcpy(&hx, &bytes[i * 8], 2);
+    std::memcpy(&hy, &bytes[i * 8 + 2], 2);
+    const glm::dvec2 reconstructed(halfToFloat(hx), halfToFloat(hy));
+    const glm::dvec2 rendered(buffer[i * 4], buffer[i * 4 + 1]);
+    const double err = glm::length(reconstructed - rendered);
+    const double bound = glm::length(rendered) * std::ldexp(1.0, -9) + 1e-3;
+    worst = std::max(worst, err);
+    fastest = std::max(fastest, glm::length(rendered));
+    ++compared;
+    ASSERT_LE(err, bound) << "pixel " << i % kW << "," << i / kW << ": buffer (" << rendered.x << ", "
+                          << rendered.y << "), from depth (" << reconstructed.x << ", " << reconstructed.y << ")";
+  }
+  std::printf("[%s] camera velocity from depth vs buffer: %zu px, max |v| %.2f px, max error %.3g px\n",
+              GetParam().c_str(), compared, fastest, worst);
+  EXPECT_GT(compared, size_t(kW) * kH / 2);
+  EXPECT_GT(fastest, 0.5);
+}
+
 // Depth: a ground pixel's depth puts it back on the ground plane (y = 0),
 // and sky pixels hold 0 (the background convention). Bound: fp32 depth, 1e-5
 // relative, times the distance.
@@ -338,12 +402,24 @@ INSTANTIATE_TEST_SUITE_P(Backends, DemoSceneTest, ::testing::Values("vulkan", "g
 
 // A full frame of the bundled scene through a chain that reads every buffer,
 // on GL and on Vulkan: every scene buffer and the final output compared.
+//
+// The bound, and why it is not 0: the two renderers draw the same vertices
+// with the same SPIR-V, matrices and state, and the rasterised coverage is
+// identical (the masks buffer, a pure coverage value, matches bit for bit),
+// but llvmpipe's GL and Vulkan front ends set up attribute interpolation
+// differently: the same varying comes out one fp32 ulp apart on some pixels
+// (measured for TEXCOORD0 by CrossBackendInterpolation). The interpolated
+// view position, normal and clip positions therefore differ in their last
+// bits, which the float buffers show as at most ONE ulp of their storage
+// format (fp16 for colour, normals, velocity; a few fp32 ulps for depth,
+// which is computed, not stored, from an interpolated value), and the 8-bit
+// output as at most 1 LSB on a small share of pixels (asserted <= 2 %).
 TEST(DemoCrossBackend, FullFrameGlMatchesVulkan) {
   auto vk = makeBackend("vulkan"), gl = makeBackend("gl");
   ASSERT_TRUE(vk && gl);
   Registry registry = Registry::withBuiltins();
   const char* effects[] = {"motion_blur_velocity", "edges_depth_normal", "heat_shimmer:mask=scene",
-                           "depth_of_field", "tonemap"};
+                           "plasma_glass", "depth_of_field", "tonemap"};
   std::vector<support::EffectSpec> specs;
   for (const char* e : effects) specs.push_back(*support::parseEffectSpec(e));
   Chain vkChain(vk->device(), registry), glChain(gl->device(), registry);
@@ -352,27 +428,37 @@ TEST(DemoCrossBackend, FullFrameGlMatchesVulkan) {
   const BufferSet all{true, true, true, true};
   Rendered a = render(*vk, bundledScene(), 1.5, 1.0 / 30.0, optionsFor(false, false), all, vkChain);
   Rendered b = render(*gl, bundledScene(), 1.5, 1.0 / 30.0, optionsFor(false, false), all, glChain);
-  auto compare = [](const char* what, const std::vector<float>& x, const std::vector<float>& y) {
+  // Ulps of a format at the larger magnitude of the two values.
+  auto ulps = [](double x, double y, int mantissaBits) {
+    const double m = std::max(std::abs(x), std::abs(y));
+    if (m == 0.0) return 0.0;
+    const double ulp = std::ldexp(1.0, std::max(std::ilogb(m), mantissaBits == 10 ? -14 : -126) - mantissaBits);
+    return std::abs(x - y) / ulp;
+  };
+  auto compare = [&](const char* what, const std::vector<float>& x, const std::vector<float>& y, int bits,
+                     double maxUlps) {
     ASSERT_EQ(x.size(), y.size()) << what;
     size_t differ = 0;
-    double worst = 0.0;
+    double worst = 0.0, worstUlps = 0.0;
     for (size_t i = 0; i < x.size(); i += 4) {
       bool d = false;
       for (int c = 0; c < 4; ++c) {
-        const double e = std::abs(double(x[i + c]) - double(y[i + c]));
-        if (e > 0 || std::isnan(x[i + c]) != std::isnan(y[i + c])) d = true;
-        worst = std::max(worst, e);
+        if (x[i + c] == y[i + c]) continue;
+        d = true;
+        worst = std::max(worst, std::abs(double(x[i + c]) - double(y[i + c])));
+        worstUlps = std::max(worstUlps, ulps(x[i + c], y[i + c], bits));
       }
       differ += d;
     }
-    std::printf("GL vs Vulkan %-9s: %zu of %zu px differ, max %.3g\n", what, differ, x.size() / 4, worst);
-    EXPECT_EQ(differ, 0u) << what;
+    std::printf("GL vs Vulkan %-9s: %5zu of %zu px differ, max %.3g (%.0f ulp of %s)\n", what, differ, x.size() / 4,
+                worst, worstUlps, bits == 10 ? "fp16" : "fp32");
+    EXPECT_LE(worstUlps, maxUlps) << what;
   };
-  compare("color", a.color, b.color);
-  compare("depth", a.depth, b.depth);
-  compare("normals", a.normals, b.normals);
-  compare("velocity", a.velocity, b.velocity);
-  compare("masks", a.masks, b.masks);
+  compare("color", a.color, b.color, 10, 1);
+  compare("depth", a.depth, b.depth, 23, 16);
+  compare("normals", a.normals, b.normals, 10, 1);
+  compare("velocity", a.velocity, b.velocity, 10, 1);
+  compare("masks", a.masks, b.masks, 10, 0);
   ASSERT_EQ(a.output.size(), b.output.size());
   size_t differ = 0;
   int worst = 0;
@@ -382,8 +468,9 @@ TEST(DemoCrossBackend, FullFrameGlMatchesVulkan) {
     differ += d > 0;
     worst = std::max(worst, d);
   }
-  std::printf("GL vs Vulkan output  : %zu of %zu px differ, max %d LSB\n", differ, a.output.size() / 4, worst);
-  EXPECT_EQ(differ, 0u);
+  std::printf("GL vs Vulkan output   : %5zu of %zu px differ, max %d LSB\n", differ, a.output.size() / 4, worst);
+  EXPECT_LE(worst, 1);
+  EXPECT_LE(differ, a.output.size() / 4 / 50);
   for (auto* be : {vk.get(), gl.get()})
     for (const auto& m : be->debugMessages()) ADD_FAILURE() << be->name() << " debug message: " << m;
 }
