@@ -31,6 +31,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     support/gpu_backends.cpp
     support/compare.cpp
     support/gpu_fixture.cpp
+    support/scene_run.cpp
     reference/reference_effects.cpp
     reference/reference_blur.cpp
     reference/reference_tonemap.cpp
@@ -68,6 +69,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/edges_test.cpp
     gpu/host_integration_test.cpp
     gpu/bloom_test.cpp
+    gpu/resample_cross_backend_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_depth_of_field.cpp

@@ -111,9 +111,11 @@ float4 bright(float4 position : SV_Position) : SV_Target {
   return float4(s.rgb / (s.a + missing), 0.0);
 }
 
-float4 combine(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
+// The sampling position comes from SV_Position (exact texel centres on every
+// backend), not from the interpolated TEXCOORD0 (see resample.hlsl's `up`).
+float4 combine(float4 position : SV_Position) : SV_Target {
   const float4 c = pfx_bloom_sanitise(source.Load(int3(int2(position.xy), 0)));
-  const float3 glow = bloomLevel.SampleLevel(bloomLevel_sampler, uv, 0).rgb;
+  const float3 glow = bloomLevel.SampleLevel(bloomLevel_sampler, position.xy / pfx_output_size, 0).rgb;
   precise float3 added = c.rgb + intensity * glow;
   return float4(min(added, 65504.0), c.a);
 }

@@ -13,7 +13,12 @@
 //       that covers one input pixel is not upsampled as if it covered four);
 //       wrong for images, whose border rows would darken (use `down`).
 // up:   bilinear reconstruction at the output texel's centre (clamp-to-edge),
-//       the input bound linear-filtered in the .pfx.
+//       the input bound linear-filtered in the .pfx. The centre is
+//       SV_Position / output size, never the interpolated TEXCOORD0: SV_Position
+//       is the exact texel centre on both backends, while llvmpipe interpolates
+//       TEXCOORD0 differently for GL and Vulkan (1 fp32 ulp apart on ~6 % of
+//       pixels at 451x300, enough to move the sampler's sub-texel weight and
+//       flip 1-11 8-bit codes per image).
 cbuffer Params : register(b0) {
   float2 pfx_input_size;
   float2 pfx_output_size;
@@ -52,6 +57,6 @@ float4 down_padded(float4 position : SV_Position) : SV_Target {
   return blockSum(first, n) / float(nominal.x * nominal.y);
 }
 
-float4 up(float4 position : SV_Position, float2 uv : TEXCOORD0) : SV_Target {
-  return source.SampleLevel(pfx_sampler, uv, 0);
+float4 up(float4 position : SV_Position) : SV_Target {
+  return source.SampleLevel(pfx_sampler, position.xy / pfx_output_size, 0);
 }
