@@ -507,6 +507,30 @@ TEST_P(BloomTest, TinyAndOddSizesAtEveryDepth) {
   }
 }
 
+// The odd-size photo set (451x300, 600x400, 97x61, 3x517: short blocks on both
+// axes at every level, levels 1 texel wide) in RGBA8 (highlight 1, threshold
+// 0.5 so the sky's glow and the saturated patches bloom) and RGBA16F / RGBA32F
+// (HDR highlight 6, default threshold), at depths 3 and 6, both samplings,
+// every value against the reference within the bound stated at the top.
+TEST_P(BloomTest, OddPhotoSetMatchesReference) {
+  DebugMessageGuard guard(backend());
+  for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
+    double worst = 0;
+    for (const support::NamedImage& img : support::photoSet(isFloat(f) ? 6.0 : 1.0))
+      for (int levels : {3, 6})
+        for (const char* sampling : {"discrete", "linear"}) {
+          reference::BloomParams p;
+          p.levels = levels;
+          if (!isFloat(f)) p.threshold = 0.5, p.intensity = 0.5;
+          const Image in = encode(img.pixels, f);
+          const Image gpu = runBloom(backend(), in, p, sampling);
+          ASSERT_FALSE(gpu.bytes.empty());
+          worst = std::max(worst, expectMatchesReference(gpu, decode(in), p, img.id + " " + describeParams(p) + " " + sampling));
+        }
+    std::cout << "  [bloom odd photos] " << toString(f) << ": worst/bound " << worst << "\n";
+  }
+}
+
 TEST_P(BloomTest, IntensityZeroIsCulled) {
   DebugMessageGuard guard(backend());
   Chain chain(backend().device(), testRegistry());

@@ -17,6 +17,7 @@
 #include "reference/reference_depth_of_field.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/scene_run.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -75,6 +76,63 @@ TEST_P(DepthOfFieldTest, MatchesReference) {
       if (f == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, k.lsb) << k.id;
       else EXPECT_LE(d.maxUlpHalf, k.lsb + 1) << k.id;
     }
+  }
+}
+
+// The odd-size photo set (451x300, 600x400, 97x61, 3x517) with the synthetic
+// scene's depth (sky, box, roof, a floor through the focus band), every
+// downsample factor and both samplings, RGBA8 / RGBA16F / RGBA32F, per pixel.
+// Bounds: RGBA8 1 LSB, except linear taps at full resolution, where the taps
+// read the 8-bit input through the sampler's 8-bit sub-texel weights
+// (blur_test.cpp: ≤ 2/512 of the input's range over both passes, on top of the
+// rounding); at downsample 2/4 the taps read the rgba32f down level, filtered
+// at full precision, so 1 LSB holds. Float targets: the blur's bound
+// (blur_downsample_test.cpp: fp32 sums + the up pass's coordinate term, here
+// taken as 1e-5 · range, 2.7x its measured maximum, 2.1e-5 on the HDR
+// photo of range 5.7) + 2 fp16 ulps
+// (RGBA16F) / 4e-6 · max(1, |e|) (RGBA32F).
+TEST_P(DepthOfFieldTest, OddPhotoSetMatchesReference) {
+  for (const Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
+    double worstLsb = 0, worstOver = 0;
+    for (const support::NamedImage& img : support::photoSet(isFloat(f) ? 6.0 : 1.0)) {
+      const Image in = encode(img.pixels, f);
+      const PixelsD view = decode(in);
+      const SceneBuffers scene = syntheticScene(in.width, in.height);
+      double lo = 1e300, hi = -1e300;
+      for (double v : view.rgba) lo = std::min(lo, v), hi = std::max(hi, v);
+      for (const int down : {1, 2, 4})
+        for (const char* sampling : {"discrete", "linear"}) {
+          const Image gpu = runWithScene(device(), in, scene,
+                                         {{"depth_of_field", {{"downsample", std::to_string(down)},
+                                                              {"sampling", std::string(sampling)}}}});
+          ASSERT_FALSE(gpu.bytes.empty());
+          reference::DepthOfFieldParams rp;
+          rp.downsample = down;
+          const PixelsD exact = reference::depthOfField(view, scene.depth, rp);
+          const Difference d = compare(gpu, encode(exact, f));
+          const bool subtexel = down == 1 && std::string(sampling) == "linear";
+          EXPECT_EQ(d.nonFinite, 0u);
+          if (f == Format::RGBA8_UNORM) {
+            const double bound = 1.0 + (subtexel ? 2.0 / 512.0 * (hi - lo) * 255.0 : 0.0);
+            EXPECT_LE(d.maxLsb, bound) << img.id << " down " << down << " " << sampling << ": " << describe(d);
+            worstLsb = std::max(worstLsb, d.maxLsb);
+            continue;
+          }
+          const PixelsD g = decode(gpu);
+          const double sub = subtexel ? 2.0 / 512.0 * (hi - lo) : 0.0;
+          for (size_t i = 0; i < g.rgba.size(); ++i) {
+            const double e = exact.rgba[i];
+            const double bound = sub + 1e-5 * (hi - lo) +
+                                 (f == Format::RGBA16F ? 2.0 * halfUlp(e) : 4e-6 * std::max(1.0, std::fabs(e)));
+            worstOver = std::max(worstOver, std::fabs(g.rgba[i] - e) / bound);
+          }
+          EXPECT_LE(worstOver, 1.0) << img.id << " down " << down << " " << sampling << ": " << describe(d);
+          worstLsb = std::max(worstLsb, f == Format::RGBA16F ? d.maxUlpHalf : d.maxAbs);
+        }
+    }
+    std::cout << "  [dof odd photos] " << toString(f) << ": worst "
+              << worstLsb << (f == Format::RGBA8_UNORM ? " LSB" : f == Format::RGBA16F ? " fp16 ulp" : " abs")
+              << (isFloat(f) ? ", " + std::to_string(worstOver) + " of the bound" : std::string()) << "\n";
   }
 }
 
