@@ -7,9 +7,12 @@ add_executable(postfx_unit_tests
   unit/params_test.cpp
   unit/color_test.cpp
   unit/generators_test.cpp
+  unit/generator_values_test.cpp
+  reference/reference_color.cpp
   unit/registry_cache_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
+target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(postfx_unit_tests PRIVATE
   POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
 postfx_warnings(postfx_unit_tests)
@@ -33,6 +36,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     support/gpu_fixture.cpp
     support/scene_run.cpp
     reference/reference_effects.cpp
+    reference/reference_color.cpp
     reference/reference_blur.cpp
     reference/reference_tonemap.cpp
     reference/reference_auto_exposure.cpp

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "postfx/generators.hpp"
+#include "reference/reference_color.hpp"
 #include "reference/reference_edges.hpp"
 
 namespace postfx::reference {
@@ -20,14 +20,14 @@ CartoonResult cartoon(const PixelsD& in, const CartoonParams& p, const PixelsD* 
       o[0] = o[1] = o[2] = 0;
       continue;
     }
-    const double encoded = y <= 0.0031308 ? 12.92 * y : 1.055 * std::pow(y, 1 / 2.4) - 0.055;
+    const double encoded = srgbEncode(y);
     const double scaled = encoded * kWidth;
     const size_t k = size_t(std::clamp(std::floor(scaled), 0.0, double(kWidth - 1)));
-    const double q = celStepEntry(k, kWidth, p.levels);
+    const double q = celStep(k, kWidth, p.levels);
     // Fragile: within 1e-3 of a texel boundary whose two texels differ.
     const double nearest = std::round(scaled);
     if (std::fabs(scaled - nearest) < 1e-3 && nearest >= 1 && nearest <= kWidth - 1 &&
-        celStepEntry(size_t(nearest) - 1, kWidth, p.levels) != celStepEntry(size_t(nearest), kWidth, p.levels))
+        celStep(size_t(nearest) - 1, kWidth, p.levels) != celStep(size_t(nearest), kWidth, p.levels))
       r.fragile[i] = 1;
     for (int ch = 0; ch < 3; ++ch) o[ch] = c[ch] * (q / y);
   }

@@ -1,6 +1,6 @@
 // CPU reference of cartoon (see its shader's header), double precision:
-// cel quantisation through the same step table the library generates
-// (celStepEntry), outlines from reference sobelGradients or edgesDepthNormal.
+// cel quantisation through the step table written again from its definition
+// (reference_color.hpp: celStep, never core's generator), outlines from reference sobelGradients or edgesDepthNormal.
 #pragma once
 
 #include <string>

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <vector>
 
-#include "postfx/color.hpp"
-#include "postfx/generators.hpp"
+#include "reference/reference_color.hpp"
 
 namespace postfx::reference {
 namespace {
 
-double encodeSrgb(double l) { return l <= 0.0031308 ? l * 12.92 : 1.055 * std::pow(std::max(l, 0.0), 1 / 2.4) - 0.055; }
+double encodeSrgb(double l) { return srgbEncode(std::max(l, 0.0)); }
 
 }  // namespace
 
@@ -25,7 +24,7 @@ PixelsD monochrome(const PixelsD& in, const MonochromeParams& p) {
     const double y = w[0] * c[0] + w[1] * c[1] + w[2] * c[2];
     for (int k = 0; k < 3; ++k) {
       const double toned = p.tintDark[k] + (p.tintLight[k] - p.tintDark[k]) * y;
-      out.rgba[i + k] = luma ? srgbToLinear(toned) : toned;
+      out.rgba[i + k] = luma ? srgbDecode(toned) : toned;
     }
   }
   return out;
@@ -38,8 +37,8 @@ PixelsD sepia(const PixelsD& in, const SepiaParams& p) {
   std::vector<double> lut(size_t(p.lutWidth) * 3);
   for (unsigned k = 0; k < p.lutWidth; ++k) {
     double rgb[3];
-    sepiaToneEntry(double(k) / (p.lutWidth - 1), p.i, p.q, rgb);
-    for (int c = 0; c < 3; ++c) lut[k * 3 + c] = halfToFloat(floatToHalf(float(rgb[c])));
+    sepiaTone(double(k) / (p.lutWidth - 1), p.i, p.q, rgb);
+    for (int c = 0; c < 3; ++c) lut[k * 3 + c] = roundToHalf(double(float(rgb[c])));
   }
   const double offset[3] = {0.956 * p.i + 0.620 * p.q, -0.272 * p.i - 0.647 * p.q, -1.108 * p.i + 1.705 * p.q};
   for (size_t i = 0; i < in.rgba.size(); i += 4) {
@@ -57,7 +56,7 @@ PixelsD sepia(const PixelsD& in, const SepiaParams& p) {
       const double f = t - i0;
       for (int k = 0; k < 3; ++k) toned[k] = lut[i0 * 3 + k] * (1 - f) + lut[i1 * 3 + k] * f;
     }
-    for (int k = 0; k < 3; ++k) out.rgba[i + k] = display ? srgbToLinear(toned[k]) : toned[k];
+    for (int k = 0; k < 3; ++k) out.rgba[i + k] = display ? srgbDecode(toned[k]) : toned[k];
   }
   return out;
 }
