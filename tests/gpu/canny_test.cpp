@@ -15,6 +15,13 @@
 // offsets move each blurred value by up to ~1.1e-3 (blur_test measures it),
 // and Sobel sums 8 of them: kMargin becomes kLinearMargin = 1e-2. The run count must equal what the reference's
 // breadth-first search predicts whenever no pixel mismatched.
+// Cap on the excused: the mismatched pixels (all explained) may be at most
+// max(8, 15 % of the reference's edge pixels). Measured worst: 74 of 652
+// (11 %, the photo at σ 0 with the L1 norm, whose 8-bit stripes give exact
+// magnitude ties along whole edges, each side of a tie taking the other
+// pixel); 4 on the diagonal line, 2 with linear taps, 0 elsewhere. A bias in
+// a threshold or the suppression would flip far more and fails here even
+// where every flip touches a fragile pixel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -162,6 +169,7 @@ class CannyTest : public BackendTest {
               << " changing run(s) → expects " << expected << "\n";
     EXPECT_TRUE(c.outputWellFormed) << what << ": output is not a binary (0 or 1, alpha 1) map";
     EXPECT_EQ(c.unexplained, 0u) << what << ": mismatches where no decision was within " << margin;
+    EXPECT_LE(c.mismatched, std::max<size_t>(8, c.edges * 15 / 100)) << what << ": too many excused mismatches";
     if (c.mismatched == 0) {
       EXPECT_EQ(run.report.iterations, expected) << what;
       EXPECT_EQ(run.report.converged, ref.runsNeeded < rp.maxIterations && checkEveryOf(params) > 0) << what;

@@ -6,7 +6,13 @@
 // Tolerance: RGBA8 1 LSB per channel (fp32 arithmetic, one rounding), except
 // at pixels where a decision is within 1e-3 of a luma step boundary or 1e-4
 // of the outline threshold (fp32 pow / sqrt may take the other side there;
-// the reference marks them; counted and printed).
+// the reference marks them; counted and printed). Cap on the excused: at most
+// 1 % of the pixels may be fragile. A pixel is fragile within 1e-3 texel of
+// one of the L − 1 ≤ 6 step boundaries of the 256-entry table (share
+// 2e-3 · 6 / 256 ≈ 5e-5 for spread-out lumas) or 1e-4 of the outline
+// threshold; 8-bit inputs put many pixels on one luma code, so the cap allows
+// a few whole codes (measured: 0 fragile pixels on every image here). A
+// systematic bias at a boundary would excuse far more and fails.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,6 +69,7 @@ class CartoonTest : public BackendTest {
     std::cout << "  " << what << ": worst " << worst << " LSB outside " << fragile << " fragile px (" << fragileDiffer
               << " of those differ by > 1 LSB)\n";
     EXPECT_EQ(bad, 0u) << what;
+    EXPECT_LE(fragile, ref.fragile.size() / 100) << what << ": too many excused (fragile) pixels";
   }
 
 };
