@@ -549,9 +549,8 @@ INSTANTIATE_TEST_SUITE_P(Backends, BloomTest, ::testing::ValuesIn(backendNames()
 // the deepest level and the other two bright-pass variants. Bound: 1 fp16 ulp
 // (docs/testing.md's GL-vs-Vulkan float bound, reserved for linear filtering,
 // where the drivers' sampler paths may round differently — TOOLCHAIN.md);
-// for RGBA16F at most 1% of the pixels may differ. RGBA32F shows those
-// differences unrounded (fp32-ulp level), so its differing pixels are printed,
-// not bounded.
+// and 0 differing pixels in both formats (measured since combine samples at
+// SV_Position; resample_cross_backend_test.cpp says why).
 TEST(CrossBackendBloom, GlMatchesVulkanPhoto) {
   TestBackend& vk = sharedBackend("vulkan");
   DebugMessageGuard vkGuard(vk);
@@ -579,9 +578,8 @@ TEST(CrossBackendBloom, GlMatchesVulkanPhoto) {
                   << ": " << describe(d) << " (vs vulkan; bound 1 fp16 ulp)\n";
         EXPECT_EQ(d.nonFinite, 0u) << c.id;
         EXPECT_LE(d.maxUlpHalf, 1.0) << c.id;
-        if (f == Format::RGBA16F) {
-          EXPECT_LE(d.differingPixels, d.pixels / 100) << c.id << ": at most 1% of pixels differ";
-        }
+        // Since combine samples at SV_Position (not TEXCOORD0), measured 0.
+        EXPECT_EQ(d.differingPixels, 0u) << c.id << ": the backends must be identical";
       }
     }
 }
