@@ -404,16 +404,19 @@ INSTANTIATE_TEST_SUITE_P(Backends, DemoSceneTest, ::testing::Values("vulkan", "g
 // on GL and on Vulkan: every scene buffer and the final output compared.
 //
 // The bound, and why it is not 0: the two renderers draw the same vertices
-// with the same SPIR-V, matrices and state, and the rasterised coverage is
-// identical (the masks buffer, a pure coverage value, matches bit for bit),
-// but llvmpipe's GL and Vulkan front ends set up attribute interpolation
+// with the same SPIR-V, matrices and state, and coverage is identical (the
+// masks buffer, a pure per-material coverage value, matches bit for bit), but
+// llvmpipe's GL and Vulkan front ends set up attribute interpolation
 // differently: the same varying comes out one fp32 ulp apart on some pixels
-// (measured for TEXCOORD0 by CrossBackendInterpolation). The interpolated
-// view position, normal and clip positions therefore differ in their last
-// bits, which the float buffers show as at most ONE ulp of their storage
-// format (fp16 for colour, normals, velocity; a few fp32 ulps for depth,
-// which is computed, not stored, from an interpolated value), and the 8-bit
-// output as at most 1 LSB on a small share of pixels (asserted <= 2 %).
+// (measured for TEXCOORD0 by CrossBackendInterpolation). What that does to
+// each buffer, and the bound asserted:
+// - colour: the ground's texture coordinates reach 60 (the texture repeats),
+//   where one fp32 ulp moves the sampler's 8-bit sub-texel weight by a step:
+//   up to 1/256 of a texel difference (<= 1) plus one fp16 ulp: <= 2^-8;
+// - depth: a few fp32 ulps of the interpolated view z: <= 2e-6 relative;
+// - normals: one fp16 step of a unit vector's component: <= 2^-11;
+// - velocity: one fp16 step at the scene's speeds (< 8 px): <= 2^-10 px;
+// - masks: 0; the 8-bit output: <= 1 LSB on <= 2 % of the pixels.
 TEST(DemoCrossBackend, FullFrameGlMatchesVulkan) {
   auto vk = makeBackend("vulkan"), gl = makeBackend("gl");
   ASSERT_TRUE(vk && gl);
@@ -428,37 +431,32 @@ TEST(DemoCrossBackend, FullFrameGlMatchesVulkan) {
   const BufferSet all{true, true, true, true};
   Rendered a = render(*vk, bundledScene(), 1.5, 1.0 / 30.0, optionsFor(false, false), all, vkChain);
   Rendered b = render(*gl, bundledScene(), 1.5, 1.0 / 30.0, optionsFor(false, false), all, glChain);
-  // Ulps of a format at the larger magnitude of the two values.
-  auto ulps = [](double x, double y, int mantissaBits) {
-    const double m = std::max(std::abs(x), std::abs(y));
-    if (m == 0.0) return 0.0;
-    const double ulp = std::ldexp(1.0, std::max(std::ilogb(m), mantissaBits == 10 ? -14 : -126) - mantissaBits);
-    return std::abs(x - y) / ulp;
-  };
-  auto compare = [&](const char* what, const std::vector<float>& x, const std::vector<float>& y, int bits,
-                     double maxUlps) {
+  auto compare = [&](const char* what, const std::vector<float>& x, const std::vector<float>& y, double absBound,
+                     double relBound) {
     ASSERT_EQ(x.size(), y.size()) << what;
     size_t differ = 0;
-    double worst = 0.0, worstUlps = 0.0;
+    double worst = 0.0, worstRatio = 0.0;
     for (size_t i = 0; i < x.size(); i += 4) {
       bool d = false;
       for (int c = 0; c < 4; ++c) {
         if (x[i + c] == y[i + c]) continue;
         d = true;
-        worst = std::max(worst, std::abs(double(x[i + c]) - double(y[i + c])));
-        worstUlps = std::max(worstUlps, ulps(x[i + c], y[i + c], bits));
+        const double e = std::abs(double(x[i + c]) - double(y[i + c]));
+        const double bound = absBound + relBound * std::max(std::abs(double(x[i + c])), std::abs(double(y[i + c])));
+        worst = std::max(worst, e);
+        worstRatio = std::max(worstRatio, e / bound);
       }
       differ += d;
     }
-    std::printf("GL vs Vulkan %-9s: %5zu of %zu px differ, max %.3g (%.0f ulp of %s)\n", what, differ, x.size() / 4,
-                worst, worstUlps, bits == 10 ? "fp16" : "fp32");
-    EXPECT_LE(worstUlps, maxUlps) << what;
+    std::printf("GL vs Vulkan %-9s: %5zu of %zu px differ, max %.3g (%.2f of bound)\n", what, differ, x.size() / 4,
+                worst, worstRatio);
+    EXPECT_LE(worstRatio, 1.0) << what;
   };
-  compare("color", a.color, b.color, 10, 1);
-  compare("depth", a.depth, b.depth, 23, 16);
-  compare("normals", a.normals, b.normals, 10, 1);
-  compare("velocity", a.velocity, b.velocity, 10, 1);
-  compare("masks", a.masks, b.masks, 10, 0);
+  compare("color", a.color, b.color, std::ldexp(1.0, -8), 0.0);
+  compare("depth", a.depth, b.depth, 0.0, 2e-6);
+  compare("normals", a.normals, b.normals, std::ldexp(1.0, -11), 0.0);
+  compare("velocity", a.velocity, b.velocity, std::ldexp(1.0, -10), 0.0);
+  compare("masks", a.masks, b.masks, 1e-30, 0.0);
   ASSERT_EQ(a.output.size(), b.output.size());
   size_t differ = 0;
   int worst = 0;

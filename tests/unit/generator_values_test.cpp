@@ -129,7 +129,7 @@ TEST(GeneratorValues, GaussianTaps) {
   auto run = [&](int sampling) {
     std::vector<ParamComponents> values = {{1.0}, {0.0}, {double(sampling)}};
     std::vector<float> rgba(16 * 4, -1.0f);
-    findGenerator("gaussian_taps")->generate(*e, values, rgba);
+    findGenerator("gaussian_taps")->generate(*e, e->resources[0], values, rgba);
     return rgba;
   };
   const std::vector<float> d = run(0);
