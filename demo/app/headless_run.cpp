@@ -73,6 +73,9 @@ int runHeadless(const DemoArgs& args) {
     if (!result) return fail(result.error());
     const auto t1 = std::chrono::steady_clock::now();
     if (auto s = (*backend)->readOutput(*result, rgba8); !s) return fail(s.error());
+    // Frames are pictures: opaque. (The colour buffer's alpha is the glow
+    // mask, a renderer channel for bloom, not transparency.)
+    for (size_t a = 3; a < rgba8.size(); a += 4) rgba8[a] = 255;
     if (auto s = writePngRgba8(framePath(args.out, i, ".png"), args.width, args.height, rgba8); !s)
       return fail(s.error());
     sheet.add(rgba8);

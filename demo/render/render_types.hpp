@@ -78,7 +78,8 @@ struct ShadingParams {
   float specularPower = 32.0f;      // Blinn-Phong exponent n in (N.H)^n
   float specularStrength = 0.25f;   // Lit: scale; Cel: the on/off specular's brightness
   float celSpecularThreshold = 0.5f;  // Cel: specular on where (N.H)^n > this
-  float silhouette = 0.2f;          // Cel: black where N.V < this
+  float silhouette = 0.12f;         // Cel: black where N.V < this (large planes seen at grazing
+                                    // angles darken too: the known limit of N.V outlines)
   uint32_t celSteps = 3;            // Cel: diffuse levels of the 1D lookup (2..8)
 };
 
