@@ -10,7 +10,8 @@ const char* usage() {
          "               [--format rgba8|rgba8_srgb|rgba16f|rgba32f] IN.png|IN.hdr OUT.png\n"
          "  postfx plan [--backend vulkan|gl] [--effect ...]... [--size WxH] [--input-format F] [--no-fuse] [--no-cull]\n"
          "  postfx list [--effects-dir DIR]...\n"
-         "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n";
+         "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n"
+         "plan needs no GPU (it plans on a device that renders nothing; --backend is ignored).\n";
 }
 
 Result<Args> parseArgs(int argc, char** argv) {

@@ -6,6 +6,7 @@
 #include "cli_args.hpp"
 #include "headless_device.hpp"
 #include "postfx/chain.hpp"
+#include "postfx/null_device.hpp"
 #include "postfx/support/image_io.hpp"
 
 using namespace postfx;
@@ -44,12 +45,12 @@ int list(Registry& registry) {
 int plan(const cli::Args& args, Registry& registry) {
   auto format = parseFormat(args.inputFormat);
   if (!format) return fail(makeError(ErrorCode::InvalidArgument, "--input-format '" + args.inputFormat + "' is not a format"));
-  auto headless = cli::createHeadless(args.backend);
-  if (!headless) return fail(headless.error());
+  // Planning needs no GPU: the chain runs on a device that validates and renders nothing.
+  NullDevice device;
   ChainOptions options;
   options.fuse = args.fuse;
   options.cull = args.cull;
-  Chain chain((*headless)->device(), registry, options);
+  Chain chain(device, registry, options);
   if (auto s = support::insertEffectSpecs(chain, registry, args.effects); !s) return fail(s.error());
   auto p = chain.plan({args.width, args.height, *format});
   if (!p) return fail(p.error());

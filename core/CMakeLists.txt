@@ -26,9 +26,20 @@ add_library(postfx_core_base STATIC
   src/effects/shader_cache.cpp
   src/effects/shader_cache_file.cpp
   src/chain/chain.cpp
-  src/chain/chain_program.cpp
-  src/chain/fusion.cpp
-  src/chain/target_pool.cpp
+  src/plan/effect_state.cpp
+  src/plan/fusion.cpp
+  src/plan/planner.cpp
+  src/plan/plan_units.cpp
+  src/plan/plan_passes.cpp
+  src/plan/plan_targets.cpp
+  src/plan/plan_describe.cpp
+  src/run/executor_objects.cpp
+  src/run/executor_realise.cpp
+  src/run/executor_run.cpp
+  src/run/target_pool.cpp
+  src/run/uniforms.cpp
+  src/device/device_checks.cpp
+  src/device/null_device.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
 )
 target_include_directories(postfx_core_base

@@ -8,6 +8,7 @@ add_executable(postfx_unit_tests
   unit/color_test.cpp
   unit/generators_test.cpp
   unit/registry_cache_test.cpp
+  unit/chain_null_device_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
 target_compile_definitions(postfx_unit_tests PRIVATE

@@ -22,9 +22,10 @@ struct CliRun {
   std::string output;  // stdout and stderr together
 };
 
-CliRun run(const std::string& args) {
+// `env`: "NAME=value " assignments for the process, or empty.
+CliRun run(const std::string& args, const std::string& env = "") {
   CliRun r;
-  const std::string command = std::string(POSTFX_CLI) + " " + args + " 2>&1";
+  const std::string command = env + std::string(POSTFX_CLI) + " " + args + " 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   std::array<char, 512> buffer{};
   while (fgets(buffer.data(), int(buffer.size()), pipe.get())) r.output += buffer.data();
@@ -152,6 +153,31 @@ TEST(CliErrors, BadFilesAndEffectsGetOneLineAndExit1) {
   expectOneLineError(run("apply --effect sepia " + png + " " + dir + "/o.jpg"), 1, ".png");
   const std::string broken = std::string(POSTFX_TEST_EFFECTS_DIR) + "/broken.pfx";
   expectOneLineError(run("apply --effect " + broken + " " + png + " " + dir + "/o.png"), 1, "broken.hlsl:7:24");
+}
+
+// `plan` opens no GPU context: with the Vulkan loader pointed at a driver
+// that does not exist and Mesa's OSMesa given a gallium driver that does not
+// exist, apply fails on both backends while plan prints the same plan as
+// with every GPU available.
+TEST(CliPlan, NeedsNoGpuContext) {
+  const std::string noGpu = "VK_ICD_FILENAMES=/nonexistent/icd.json GALLIUM_DRIVER=nonexistent ";
+  const std::string dir = std::string(POSTFX_CLI_WORK_DIR) + "/no_gpu";
+  fs::create_directories(dir);
+  const std::string png = dir + "/in.png";
+  ASSERT_TRUE(support::savePng(png, encode(support::noise(8, 8), Format::RGBA8_SRGB)).ok());
+  for (const std::string backend : {"vulkan", "gl"}) {
+    const CliRun applied = run("apply --backend " + backend + " --effect sepia " + png + " " + dir + "/o.png", noGpu);
+    std::cout << "  apply --backend " << backend << " without a GPU: exit " << applied.exitCode << ", "
+              << applied.output;
+    EXPECT_NE(applied.exitCode, 0) << "the backend should be unavailable here";
+  }
+  const std::string args = "plan --size 1920x1080 --effect gaussian_blur --effect sepia --effect monochrome";
+  const CliRun withGpu = run(args);
+  const CliRun without = run(args + " --backend vulkan", noGpu);
+  std::cout << "  plan without a GPU: exit " << without.exitCode << "\n" << without.output;
+  EXPECT_EQ(without.exitCode, 0);
+  EXPECT_EQ(without.output, withGpu.output);
+  EXPECT_NE(without.output.find("fused(sepia+monochrome)"), std::string::npos);
 }
 
 }  // namespace

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "gl_functions.hpp"
+#include "postfx/device_checks.hpp"
 #include "postfx/gl/gl_device.hpp"
 
 namespace postfx::gl {
 
 // The most pass inputs a pipeline may declare (texture units 1..16); the
 // state guard saves that many units without allocating.
-inline constexpr uint32_t kMaxPassInputs = 16;
+inline constexpr uint32_t kMaxPassInputs = kMaxPassTextures;
 // Cap on captured debug messages; later ones are counted, not stored.
 inline constexpr size_t kMaxDebugMessages = 256;
 
@@ -31,6 +32,7 @@ struct PipelineRecord {
   uint32_t textureCount = 0;
   uint32_t uniformBytes = 0;
   Format targetFormat = Format::RGBA8_UNORM;
+  std::string name;            // debugName, or "(unnamed)" (for the shared checks)
   std::string label;           // "'debugName'" for messages (built at creation)
   std::string drawScope;       // "draw 'debugName'": names captured debug messages
 };

@@ -36,48 +36,18 @@ Status GlDevice::draw(const PassDesc& pass) {
   const GlFunctions& gl = s.gl;
 
   auto pit = s.pipelines.find(pass.pipeline.id);
-  if (pit == s.pipelines.end()) {
-    return passError(ErrorCode::InvalidHandle, nullptr,
-                     "unknown pipeline handle " + std::to_string(pass.pipeline.id));
-  }
+  if (pit == s.pipelines.end()) return checkDrawPipeline(pass, nullptr);
   const PipelineRecord& p = pit->second;
+  const PipelineShape shape{p.name, p.textureCount, p.uniformBytes, p.targetFormat};
   auto tit = s.textures.find(pass.target.id);
-  if (tit == s.textures.end()) {
-    return passError(ErrorCode::InvalidHandle, &p, "unknown target texture handle " + std::to_string(pass.target.id));
-  }
+  POSTFX_TRY(checkDrawTarget(pass, shape, tit == s.textures.end() ? nullptr : &tit->second.desc));
   TextureRecord& target = tit->second;
-  if (target.desc.format != p.targetFormat) {
-    return passError(ErrorCode::InvalidArgument, &p,
-                     "target format " + std::string(toString(target.desc.format)) +
-                         " differs from the pipeline's targetFormat " + std::string(toString(p.targetFormat)));
-  }
-  if (pass.inputs.size() != p.textureCount) {
-    return passError(ErrorCode::InvalidArgument, &p,
-                     std::to_string(pass.inputs.size()) + " inputs given, the pipeline's textureCount is " +
-                         std::to_string(p.textureCount));
-  }
-  if (pass.uniforms.size() != p.uniformBytes) {
-    return passError(ErrorCode::InvalidArgument, &p,
-                     std::to_string(pass.uniforms.size()) + " uniform bytes given, the pipeline's uniformBytes is " +
-                         std::to_string(p.uniformBytes));
-  }
   GLuint inputNames[kMaxPassInputs] = {};
   GLuint inputSamplers[kMaxPassInputs] = {};
   for (size_t i = 0; i < pass.inputs.size(); ++i) {
     const PassInput& in = pass.inputs[i];
     auto it = s.textures.find(in.texture.id);
-    if (it == s.textures.end()) {
-      return passError(ErrorCode::InvalidHandle, &p,
-                       "unknown input texture handle " + std::to_string(in.texture.id) + " at t" + std::to_string(i));
-    }
-    if (in.texture == pass.target) {
-      return passError(ErrorCode::InvalidArgument, &p,
-                       "texture " + std::to_string(in.texture.id) + " is both the target and input t" +
-                           std::to_string(i));
-    }
-    if (in.filter != Filter::Nearest && in.filter != Filter::Linear) {
-      return passError(ErrorCode::InvalidArgument, &p, "unknown filter at input t" + std::to_string(i));
-    }
+    POSTFX_TRY(checkDrawInput(pass, shape, i, it != s.textures.end()));
     inputNames[i] = it->second.name;
     inputSamplers[i] = s.samplers[static_cast<int>(in.filter)];
   }

@@ -86,30 +86,8 @@ Result<GLuint> linkProgram(const GlFunctions& gl, GLuint vs, GLuint fs, const st
   return program;
 }
 
-Status checkDesc(const GlDevice::Impl& s, const PipelineDesc& d, const std::string& label) {
-  const std::string what = "createPipeline " + label + ": ";
-  if (d.textureCount > s.maxPassInputs) {
-    return makeError(ErrorCode::Unsupported, what + "textureCount " + std::to_string(d.textureCount) +
-                                                 " exceeds this device's limit of " +
-                                                 std::to_string(s.maxPassInputs));
-  }
-  if (d.uniformBytes > static_cast<uint32_t>(s.maxUniformBlockSize)) {
-    return makeError(ErrorCode::Unsupported, what + "uniformBytes " + std::to_string(d.uniformBytes) +
-                                                 " exceeds GL_MAX_UNIFORM_BLOCK_SIZE " +
-                                                 std::to_string(s.maxUniformBlockSize));
-  }
-  switch (d.targetFormat) {
-    case Format::RGBA8_UNORM:
-    case Format::RGBA8_SRGB:
-    case Format::RGBA16F:
-    case Format::RGBA32F:
-      break;
-    default:
-      return makeError(ErrorCode::InvalidArgument, what + "unknown targetFormat");
-  }
-  POSTFX_TRY(checkModule(d.vertexSpirv, Stage::Vertex, label));
-  POSTFX_TRY(checkModule(d.fragmentSpirv, Stage::Fragment, label));
-  return okStatus();
+Status checkDesc(const GlDevice::Impl& s, const PipelineDesc& d, const std::string& name) {
+  return checkPipelineDesc(d, {s.maxPassInputs, static_cast<uint32_t>(s.maxUniformBlockSize)}, name);
 }
 
 }  // namespace
@@ -118,12 +96,13 @@ Result<PipelineHandle> GlDevice::createPipeline(const PipelineDesc& desc) {
   Impl& s = *impl_;
   const GlFunctions& gl = s.gl;
   PipelineRecord p;
+  p.name = desc.debugName.empty() ? std::string("(unnamed)") : desc.debugName;
   p.label = quoteName(desc.debugName);
   p.drawScope = "draw " + p.label;
   p.textureCount = desc.textureCount;
   p.uniformBytes = desc.uniformBytes;
   p.targetFormat = desc.targetFormat;
-  POSTFX_TRY(checkDesc(s, desc, p.label));
+  POSTFX_TRY(checkDesc(s, desc, p.name));
 
   const std::vector<uint32_t> vsWords = patchForGl(desc.vertexSpirv, Stage::Vertex);
   const std::vector<uint32_t> fsWords = patchForGl(desc.fragmentSpirv, Stage::Fragment);

@@ -8,7 +8,6 @@
 namespace postfx::gl {
 namespace {
 
-constexpr uint32_t kSpirvMagic = 0x07230203u;
 constexpr size_t kHeaderWords = 5;
 
 spv::ExecutionModel modelOf(Stage stage) {
@@ -83,29 +82,13 @@ Status checkBindings(const spirv_cross::Compiler& compiler, const ModuleCheck& c
 
 const char* stageName(Stage stage) { return stage == Stage::Vertex ? "vertex" : "fragment"; }
 
-Status checkModule(std::span<const uint32_t> words, Stage stage, const std::string& label) {
-  const std::string what = std::string("createPipeline ") + label + ": " + stageName(stage) + " SPIR-V";
-  if (words.size() < kHeaderWords || words[0] != kSpirvMagic) {
-    return makeError(ErrorCode::InvalidArgument, what + " is empty or lacks the SPIR-V magic number");
-  }
-  for (size_t i = kHeaderWords; i < words.size();) {
-    const uint32_t count = words[i] >> 16;
-    if (count == 0 || i + count > words.size()) {
-      return makeError(ErrorCode::InvalidArgument,
-                       what + " is malformed: bad instruction length at word " + std::to_string(i));
-    }
-    i += count;
-  }
-  return okStatus();
-}
-
 std::vector<uint32_t> patchForGl(std::span<const uint32_t> words, Stage stage, int* patched) {
   std::vector<uint32_t> out(words.begin(), words.end());
   int changes = 0;
   for (size_t i = kHeaderWords; i < out.size();) {
     const uint32_t count = out[i] >> 16;
     const auto op = static_cast<spv::Op>(out[i] & 0xffffu);
-    if (count == 0) break;  // checkModule rejects this earlier
+    if (count == 0) break;  // checkSpirvModule (device_checks) rejects this earlier
     // Patch 1 (fragment): `-V` emits ExecutionMode OriginUpperLeft, which
     // Mesa honours: gl_FragCoord.y would be H - row through our unflipped FBO.
     // OriginLowerLeft gives gl_FragCoord.y = row + 0.5, i.e. SV_Position

@@ -15,9 +15,6 @@ namespace postfx::gl {
 enum class Stage { Vertex, Fragment };
 const char* stageName(Stage stage);
 
-// Magic number, header and instruction lengths; the Error names the pipeline.
-Status checkModule(std::span<const uint32_t> words, Stage stage, const std::string& label);
-
 // A copy of the words adapted to GL (see the comments on each patch in
 // gl_spirv.cpp). `patched` (optional) counts the words changed.
 std::vector<uint32_t> patchForGl(std::span<const uint32_t> words, Stage stage, int* patched = nullptr);

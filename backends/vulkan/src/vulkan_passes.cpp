@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "postfx/device_checks.hpp"
 #include "postfx/vulkan/vulkan_device.hpp"
 #include "vulkan_result.hpp"
 #include "vulkan_state.hpp"
@@ -17,9 +18,6 @@ namespace {
 
 VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return a <= 1 ? v : (v + a - 1) / a * a; }
 
-Error drawError(ErrorCode code, const PipelineRec* p, const std::string& what) {
-  return makeError(code, "draw" + (p != nullptr ? " '" + p->debugName + "'" : std::string()) + ": " + what);
-}
 
 }  // namespace
 
@@ -105,52 +103,17 @@ using detail::TextureRec;
 Status VulkanDevice::draw(const PassDesc& pass) {
   detail::State& s = *s_;
   auto pit = s.pipelines.find(pass.pipeline.id);
-  if (pit == s.pipelines.end()) {
-    return detail::drawError(ErrorCode::InvalidHandle, nullptr,
-                             "pipeline #" + std::to_string(pass.pipeline.id) +
-                                 " is not a live pipeline of this device");
-  }
+  if (pit == s.pipelines.end()) return checkDrawPipeline(pass, nullptr);
   const PipelineRec& p = pit->second;
+  const PipelineShape shape{p.debugName, p.textureCount, p.uniformBytes, p.targetFormat};
   auto tit = s.textures.find(pass.target.id);
-  if (tit == s.textures.end()) {
-    return detail::drawError(ErrorCode::InvalidHandle, &p,
-                             "target texture #" + std::to_string(pass.target.id) +
-                                 " is not a live texture of this device");
-  }
+  POSTFX_TRY(checkDrawTarget(pass, shape, tit == s.textures.end() ? nullptr : &tit->second.desc));
   TextureRec& target = tit->second;
-  if (target.desc.format != p.targetFormat) {
-    return detail::drawError(ErrorCode::InvalidArgument, &p,
-                             "target texture #" + std::to_string(pass.target.id) + " is " +
-                                 std::string(toString(target.desc.format)) + " but the pipeline renders " +
-                                 std::string(toString(p.targetFormat)));
-  }
-  if (pass.inputs.size() != p.textureCount) {
-    return detail::drawError(ErrorCode::InvalidArgument, &p,
-                             std::to_string(pass.inputs.size()) + " inputs bound, the pipeline takes " +
-                                 std::to_string(p.textureCount));
-  }
-  if (pass.uniforms.size() != p.uniformBytes) {
-    return detail::drawError(ErrorCode::InvalidArgument, &p,
-                             std::to_string(pass.uniforms.size()) + " uniform bytes given, the pipeline's cbuffer has " +
-                                 std::to_string(p.uniformBytes));
-  }
-  VkDescriptorImageInfo images[detail::kMaxPassTextures];
+  VkDescriptorImageInfo images[kMaxPassTextures];
   for (size_t i = 0; i < pass.inputs.size(); ++i) {
     const PassInput& in = pass.inputs[i];
-    if (in.texture == pass.target) {
-      return detail::drawError(ErrorCode::InvalidArgument, &p,
-                               "texture #" + std::to_string(in.texture.id) +
-                                   " is both the target and input " + std::to_string(i));
-    }
     const TextureRec* t = s.findTexture(in.texture);
-    if (t == nullptr) {
-      return detail::drawError(ErrorCode::InvalidHandle, &p,
-                               "input " + std::to_string(i) + " (texture #" + std::to_string(in.texture.id) +
-                                   ") is not a live texture of this device");
-    }
-    if (in.filter != Filter::Nearest && in.filter != Filter::Linear) {
-      return detail::drawError(ErrorCode::InvalidArgument, &p, "input " + std::to_string(i) + " has an unknown filter");
-    }
+    POSTFX_TRY(checkDrawInput(pass, shape, i, t != nullptr));
     constexpr VkFormatFeatureFlags kLinear = VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
     const VkFormatFeatureFlags have = s.formatFeatures[detail::formatIndex(t->desc.format)];
     if (in.filter == Filter::Linear && (have & kLinear) == 0) {  // build the message only on failure

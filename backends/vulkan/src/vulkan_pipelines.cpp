@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "postfx/device_checks.hpp"
 #include "postfx/vulkan/vulkan_device.hpp"
 #include "vulkan_result.hpp"
 #include "vulkan_state.hpp"
@@ -12,40 +13,6 @@
 namespace postfx::vulkan {
 namespace detail {
 namespace {
-
-constexpr uint32_t kSpirvMagic = 0x07230203u;
-
-Status checkSpirv(std::span<const uint32_t> words, const char* stage, const std::string& name) {
-  if (words.size() >= 5 && words[0] == kSpirvMagic) return okStatus();
-  return makeError(ErrorCode::InvalidArgument,
-                   "createPipeline '" + name + "': " + stage + " SPIR-V is " +
-                       (words.empty() ? std::string("empty") : std::string("not a SPIR-V module (bad magic or header)")));
-}
-
-// InvalidArgument unless the module has an OpEntryPoint `entry` of the given
-// execution model (0 = Vertex, 4 = Fragment): a missing entry point would
-// otherwise reach the driver.
-Status checkEntryPoint(std::span<const uint32_t> words, uint32_t model, const std::string& entry,
-                       const char* stage, const std::string& name) {
-  constexpr uint32_t kOpEntryPoint = 15;
-  for (size_t i = 5; i < words.size();) {
-    const uint32_t count = words[i] >> 16;
-    if (count == 0 || i + count > words.size()) break;
-    if ((words[i] & 0xFFFFu) == kOpEntryPoint && count >= 4 && words[i + 1] == model) {
-      const char* literal = reinterpret_cast<const char*>(&words[i + 3]);
-      const size_t maxLen = (count - 3) * sizeof(uint32_t);
-      const void* nul = std::memchr(literal, 0, maxLen);
-      const size_t len = nul != nullptr ? static_cast<size_t>(static_cast<const char*>(nul) - literal) : maxLen;
-      if (std::string_view(literal, len) == entry) {
-        return okStatus();
-      }
-    }
-    i += count;
-  }
-  return makeError(ErrorCode::InvalidArgument, "createPipeline '" + name + "': the " + stage +
-                                                   " SPIR-V has no " + stage + " entry point named '" +
-                                                   entry + "'");
-}
 
 Result<VkShaderModule> makeModule(VkDevice device, std::span<const uint32_t> words,
                                   const std::string& what) {
@@ -122,26 +89,9 @@ Result<PipelineHandle> VulkanDevice::createPipeline(const PipelineDesc& desc) {
   const PipelineHandle handle{s.nextPipelineId};
   const std::string name =
       desc.debugName.empty() ? "pipeline #" + std::to_string(handle.id) : desc.debugName;
-  POSTFX_TRY(detail::checkSpirv(desc.vertexSpirv, "vertex", name));
-  POSTFX_TRY(detail::checkSpirv(desc.fragmentSpirv, "fragment", name));
-  POSTFX_TRY(detail::checkEntryPoint(desc.vertexSpirv, 0, desc.vertexEntry, "vertex", name));
-  POSTFX_TRY(detail::checkEntryPoint(desc.fragmentSpirv, 4, desc.fragmentEntry, "fragment", name));
-  const uint32_t maxTextures =
-      std::min(detail::kMaxPassTextures, s.props.limits.maxPerStageDescriptorSamplers);
-  if (desc.textureCount > maxTextures) {
-    return makeError(ErrorCode::InvalidArgument,
-                     "createPipeline '" + name + "': textureCount " + std::to_string(desc.textureCount) +
-                         " exceeds the backend's limit of " + std::to_string(maxTextures));
-  }
-  if (desc.uniformBytes > s.props.limits.maxUniformBufferRange) {
-    return makeError(ErrorCode::InvalidArgument,
-                     "createPipeline '" + name + "': uniformBytes " + std::to_string(desc.uniformBytes) +
-                         " exceeds maxUniformBufferRange " +
-                         std::to_string(s.props.limits.maxUniformBufferRange));
-  }
-  if (detail::formatIndex(desc.targetFormat) >= detail::kFormatCount) {
-    return makeError(ErrorCode::InvalidArgument, "createPipeline '" + name + "': unknown targetFormat");
-  }
+  POSTFX_TRY(checkPipelineDesc(
+      desc, {std::min(kMaxPassTextures, s.props.limits.maxPerStageDescriptorSamplers), s.props.limits.maxUniformBufferRange},
+      name));
   POSTFX_TRY(detail::checkFeatures(s.formatFeatures[detail::formatIndex(desc.targetFormat)],
                                    detail::kTextureFeatures, desc.targetFormat,
                                    "createPipeline '" + name + "'"));

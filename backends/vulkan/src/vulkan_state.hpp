@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/device_checks.hpp"
 #include "vulkan_formats.hpp"
 #include "vulkan_memory.hpp"
 
@@ -31,8 +32,9 @@ uint64_t handleBits(T h) {
   }
 }
 
-// Bindings 1..16 stay below the sampler shift (17) of the project's glslang flags.
-inline constexpr uint32_t kMaxPassTextures = 16;
+// Bindings 1..kMaxPassTextures (device_checks.hpp) stay below the sampler shift (17) of the
+// project's glslang flags.
+using postfx::kMaxPassTextures;
 
 struct TextureRec {
   TextureDesc desc;

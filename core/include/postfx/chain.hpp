@@ -31,6 +31,12 @@
 
 namespace postfx {
 
+// The chain's internals (core/src/chain, plan, run).
+struct EffectInstance;
+struct Program;
+class FusionCache;
+class Executor;
+
 struct EffectHandle {
   uint32_t id = 0;
   explicit operator bool() const { return id != 0; }
@@ -146,36 +152,20 @@ class Chain {
   std::span<const IterationReport> lastIterations() const;
 
  private:
-  struct Instance;
-  struct Program;
-  struct FusedProgram;
   Result<size_t> resolvePosition(const Position& where) const;
-  Instance* find(EffectHandle effect) const;
-  void release(Instance& instance);
-  Status prepareResources(Instance& instance);
-  Result<PipelineHandle> pipelineFor(Instance& instance, size_t pass, Format format);
-  Result<std::unique_ptr<Instance>> instantiate(std::shared_ptr<const EffectDefinition> def,
-                                                const ParamOverrides& params);
-  Result<std::unique_ptr<Program>> buildProgram(const TextureDesc& input);
-  Result<int32_t> fusedProgramFor(const std::vector<uint32_t>& instances);
-  Status realise(Program& program);
-  TextureHandle targetOf(const Program& program, uint32_t value) const;
-  Status runRepeated(Program& program, size_t pass);
-  Result<uint64_t> countChanged(Program& program, size_t pass, TextureHandle now, TextureHandle before);
+  EffectInstance* find(EffectHandle effect) const;
+  Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                      const ParamOverrides& params);
+  Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
   void invalidate();
 
-  Device& device_;
   Registry& registry_;
   ChainOptions options_;
-  std::vector<std::unique_ptr<Instance>> effects_;
-  std::vector<std::unique_ptr<FusedProgram>> fused_;
-  std::unique_ptr<Program> program_;   // the current plan, realised or not
-  std::unique_ptr<class TargetPool> pool_;
-  TextureHandle output_;
-  TextureDesc outputDesc_{};
-  PipelineHandle countChangedPipeline_;   // the change detector (made on first use)
-  PipelineHandle sumBlocksPipeline_;
-  uint32_t compilations_ = 0;          // shader compilations caused by this chain (loads, fusion)
+  std::vector<std::unique_ptr<EffectInstance>> effects_;
+  std::unique_ptr<FusionCache> fusion_;   // fused shaders, kept across plans
+  std::unique_ptr<Program> program_;      // the current plan (planner.hpp)
+  std::unique_ptr<Executor> executor_;    // realises and runs it (the only Device user)
+  uint32_t compilations_ = 0;             // shader compilations caused by this chain (loads, fusion)
   uint32_t nextHandle_ = 1;
 };
 

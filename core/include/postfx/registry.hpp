@@ -84,6 +84,9 @@ class Registry {
   void setDiskCache(std::filesystem::path dir) { shaders_.setDiskDirectory(std::move(dir)); }
   // Memory hits, disk hits and compilations of this registry's shader cache.
   const ShaderCache::Stats& compileStats() const { return shaders_.stats(); }
+  // A shader compiled through this registry's cache (memory, then disk), as
+  // effect shaders are; the chain compiles its fused passes this way.
+  Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOptions& options = {});
 
   void setChainShaders(ChainShaders shaders) { chainShaders_ = shaders; }
   const ChainShaders& chainShaders() const { return chainShaders_; }

@@ -1,87 +1,35 @@
-// The chain's API: effect instances, their parameters and device objects.
-// Planning and running live in chain_program.cpp.
+// The chain's API: a façade over its effect instances and parameters, the
+// planner (plan/planner.hpp: snapshot → program, no device) and the
+// executor (run/executor.hpp: program → device objects and draws).
 #include <algorithm>
-#include <cstdlib>
-#include <cstring>
 
-#include "chain/chain_internal.hpp"
-#include "postfx/color.hpp"
+#include "chain/effect_instance.hpp"
+#include "plan/planner.hpp"
+#include "run/executor.hpp"
 
 namespace postfx {
+namespace {
 
-bool Chain::Instance::isIdentity() const {
-  return !def->desc.identityWhen.empty() && conditionsHold(def->desc.identityWhen);
+Error notInChain(EffectHandle effect) {
+  return makeError(ErrorCode::InvalidHandle, "effect handle " + std::to_string(effect.id) + " is not in this chain");
 }
 
-double Chain::Instance::numericValue(const std::string& name) const {
-  const auto& params = def->desc.params;
-  for (size_t i = 0; i < params.size(); ++i) {
-    if (params[i].name != name) continue;
-    if (params[i].type == ParamType::Enum) return std::strtod(params[i].choices[size_t(values[i][0])].c_str(), nullptr);
-    return values[i][0];
-  }
-  return 1.0;
-}
-
-bool Chain::Instance::planRelevant(size_t param) const {
-  const std::string& name = def->desc.params[param].name;
-  auto named = [&](const std::vector<IdentityCondition>& cs) {
-    return std::any_of(cs.begin(), cs.end(), [&](const IdentityCondition& c) { return c.param == name; });
-  };
-  if (named(def->desc.identityWhen)) return true;
-  for (const auto& p : def->desc.passes)
-    if (named(p.skipWhen) || (p.size.kind == SizeRule::Kind::DivideBy && p.size.divideBy == name) ||
-        p.repeat.maxParam == name || p.repeat.checkEveryParam == name)
-      return true;
-  return false;
-}
-
-bool Chain::Instance::conditionsHold(const std::vector<IdentityCondition>& conditions) const {
-  for (const IdentityCondition& c : conditions) {
-    const auto& params = def->desc.params;
-    for (size_t i = 0; i < params.size(); ++i) {
-      if (params[i].name != c.param) continue;
-      const bool any = std::any_of(c.anyOf.begin(), c.anyOf.end(), [&](const ParamComponents& v) {
-        for (int k = 0; k < componentCount(params[i].type); ++k)
-          if (values[i][k] != v[k]) return false;
-        return true;
-      });
-      if (!any) return false;
-    }
-  }
-  return true;
-}
+}  // namespace
 
 Chain::Chain(Device& device, Registry& registry, ChainOptions options)
-    : device_(device), registry_(registry), options_(options), pool_(std::make_unique<TargetPool>(device)) {}
+    : registry_(registry), options_(options), fusion_(std::make_unique<FusionCache>()),
+      executor_(std::make_unique<Executor>(device, registry)) {}
 
 Chain::~Chain() {
-  for (auto& e : effects_) release(*e);
-  for (auto& f : fused_)
-    for (PipelineHandle& h : f->pipelines)
-      if (h) device_.destroyPipeline(h);
-  if (output_) device_.destroyTexture(output_);
-  if (countChangedPipeline_) device_.destroyPipeline(countChangedPipeline_);
-  if (sumBlocksPipeline_) device_.destroyPipeline(sumBlocksPipeline_);
+  for (auto& e : effects_) executor_->release(e->objects);
 }
 
-void Chain::release(Instance& inst) {
-  for (auto& perFormat : inst.pipelines)
-    for (PipelineHandle& h : perFormat)
-      if (h) device_.destroyPipeline(h);
-  inst.pipelines.clear();
-  for (auto& r : inst.resources)
-    if (r.texture) device_.destroyTexture(r.texture);
-  inst.resources.clear();
-  for (auto& h : inst.history)
-    for (TextureHandle& t : h.texture)
-      if (t) device_.destroyTexture(t), t = {};
-  inst.history.clear();
+void Chain::invalidate() {
+  program_.reset();
+  executor_->invalidate();
 }
 
-void Chain::invalidate() { program_.reset(); }
-
-Chain::Instance* Chain::find(EffectHandle effect) const {
+EffectInstance* Chain::find(EffectHandle effect) const {
   for (const auto& e : effects_)
     if (e->handle == effect) return e.get();
   return nullptr;
@@ -113,42 +61,6 @@ Result<size_t> Chain::resolvePosition(const Position& where) const {
       return makeError(ErrorCode::InvalidHandle, "the effect to insert next to is not in this chain");
   }
   return effects_.size();
-}
-
-Status Chain::prepareResources(Instance& inst) {
-  for (auto& r : inst.resources) {
-    if (!r.dirty) continue;
-    r.generator->generate(inst.def->desc, inst.def->desc.resources[size_t(&r - inst.resources.data())], inst.values, r.texels);
-    if (r.format == Format::RGBA32F) {
-      std::memcpy(r.upload.data(), r.texels.data(), r.texels.size() * sizeof(float));
-    } else {
-      for (size_t i = 0; i < r.texels.size(); ++i) {
-        const uint16_t h = floatToHalf(r.texels[i]);
-        std::memcpy(r.upload.data() + i * 2, &h, 2);
-      }
-    }
-    POSTFX_TRY(device_.upload(r.texture, r.upload));
-    r.dirty = false;
-  }
-  return okStatus();
-}
-
-Result<PipelineHandle> Chain::pipelineFor(Instance& inst, size_t passIndex, Format format) {
-  PipelineHandle& slot = inst.pipelines[passIndex][size_t(format)];
-  if (slot) return slot;
-  const CompiledPass& cp = inst.def->passes[passIndex];
-  PipelineDesc desc;
-  desc.vertexSpirv = registry_.vertexShader(cp.reflection.readsTexcoord);
-  desc.fragmentSpirv = cp.spirv;
-  desc.fragmentEntry = cp.desc.entry;
-  desc.textureCount = uint32_t(cp.desc.inputs.size());
-  desc.uniformBytes = cp.reflection.uniformBytes;
-  desc.targetFormat = format;
-  desc.debugName = inst.def->desc.name + "." + cp.desc.name;
-  auto p = device_.createPipeline(desc);
-  if (!p) return p.error();
-  slot = *p;
-  return slot;
 }
 
 Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverrides& params, Position where) {
@@ -195,7 +107,7 @@ Chain::ReloadReport Chain::reloadChanged() {
     }
     (*inst)->handle = slot->handle;
     (*inst)->enabled = slot->enabled;
-    release(*slot);
+    executor_->release(slot->objects);
     slot = std::move(*inst);
     report.reloaded.push_back(slot->handle);
     invalidate();
@@ -203,9 +115,9 @@ Chain::ReloadReport Chain::reloadChanged() {
   return report;
 }
 
-Result<std::unique_ptr<Chain::Instance>> Chain::instantiate(std::shared_ptr<const EffectDefinition> def,
-                                                            const ParamOverrides& params) {
-  auto inst = std::make_unique<Instance>();
+Result<std::unique_ptr<EffectInstance>> Chain::instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                           const ParamOverrides& params) {
+  auto inst = std::make_unique<EffectInstance>();
   inst->def = std::move(def);
   const EffectDescription& d = inst->def->desc;
   for (const auto& p : d.params) inst->values.push_back(p.defaultValue);
@@ -217,52 +129,25 @@ Result<std::unique_ptr<Chain::Instance>> Chain::instantiate(std::shared_ptr<cons
     if (!c) return c.error();
     inst->values[size_t(it - d.params.begin())] = *c;
   }
-  // Device objects: on any failure release what was made, leave the chain as it was.
-  auto fail = [&](Error e) -> Result<std::unique_ptr<Instance>> {
-    release(*inst);
-    return e;
-  };
-  for (const auto& r : d.resources) {
-    Instance::Resource res;
-    res.generator = findGenerator(r.generator);
-    res.format = r.format;
-    res.texels.assign(size_t(r.width) * r.height * 4, 0.0f);
-    res.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
-    auto tex = device_.createTexture({r.width, r.height, r.format});
-    if (!tex) return fail(tex.error());
-    res.texture = *tex;
-    inst->resources.push_back(std::move(res));
-  }
-  if (auto s = prepareResources(*inst); !s) return fail(s.error());
-  inst->pipelines.assign(inst->def->passes.size(), {});
-  inst->history.assign(inst->def->passes.size(), {});
-  for (size_t i = 0; i < inst->def->passes.size(); ++i) {
-    // One pipeline now, so that backend compile/link errors surface at insert.
-    const CompiledPass& cp = inst->def->passes[i];
-    auto p = pipelineFor(*inst, i, cp.desc.format.value_or(options_.intermediateFormat));
-    if (!p) return fail(p.error());
-  }
+  // On failure the executor has released what it made: the chain is as it was.
+  POSTFX_TRY(executor_->createObjects(*inst, options_.intermediateFormat));
   return inst;
 }
 
 Status Chain::remove(EffectHandle effect) {
   for (auto it = effects_.begin(); it != effects_.end(); ++it) {
     if ((*it)->handle == effect) {
-      release(**it);
+      executor_->release((*it)->objects);
       effects_.erase(it);
       invalidate();
       return okStatus();
     }
   }
-  return makeError(ErrorCode::InvalidHandle, "effect handle " + std::to_string(effect.id) + " is not in this chain");
-}
-
-static Error notInChain(EffectHandle effect) {
-  return makeError(ErrorCode::InvalidHandle, "effect handle " + std::to_string(effect.id) + " is not in this chain");
+  return notInChain(effect);
 }
 
 Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamValue& value) {
-  Instance* inst = find(effect);
+  EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   const auto& params = inst->def->desc.params;
   for (size_t i = 0; i < params.size(); ++i) {
@@ -271,10 +156,10 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     if (!c) return c.error();
     const bool changed = inst->values[i] != *c;
     inst->values[i] = *c;
-    for (auto& r : inst->resources)
+    for (auto& r : inst->objects.resources)  // regenerated before the next frame
       for (const char* p : r.generator->params)
         if (name == p) r.dirty = true;
-    if (changed && inst->planRelevant(i)) invalidate();  // culling, skipping or sizes change
+    if (changed && planRelevant(*inst->def, i)) invalidate();  // culling, skipping or sizes change
     return okStatus();
   }
   return makeError(ErrorCode::UnknownParameter,
@@ -282,7 +167,7 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
 }
 
 Result<ParamValue> Chain::param(EffectHandle effect, std::string_view name) const {
-  const Instance* inst = find(effect);
+  const EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   const auto& params = inst->def->desc.params;
   for (size_t i = 0; i < params.size(); ++i)
@@ -292,13 +177,13 @@ Result<ParamValue> Chain::param(EffectHandle effect, std::string_view name) cons
 }
 
 Result<std::vector<ParamDesc>> Chain::params(EffectHandle effect) const {
-  const Instance* inst = find(effect);
+  const EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   return inst->def->desc.params;
 }
 
 Status Chain::setEnabled(EffectHandle effect, bool on) {
-  Instance* inst = find(effect);
+  EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   if (inst->enabled != on) {
     inst->enabled = on;
@@ -308,9 +193,49 @@ Status Chain::setEnabled(EffectHandle effect, bool on) {
 }
 
 Result<bool> Chain::enabled(EffectHandle effect) const {
-  const Instance* inst = find(effect);
+  const EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   return inst->enabled;
+}
+
+Result<const Program*> Chain::programFor(const TextureDesc& input) {
+  if (program_ && sameDesc(program_->input, input)) return program_.get();
+  std::vector<EffectState> states;
+  for (const auto& e : effects_) states.push_back(e->state());
+  ChainSnapshot snapshot{states, options_, !registry_.chainShaders().countChanged.empty(), 0};
+  // Fused passes compile through the registry's shader cache.
+  const ShaderCompiler compile = [this](const ShaderSource& source, const CompileOptions& options) {
+    const size_t before = registry_.compileStats().compilations;
+    auto compiled = registry_.compileShader(source, options);
+    compilations_ += uint32_t(registry_.compileStats().compilations - before);
+    return compiled;
+  };
+  auto built = planProgram(snapshot, input, *fusion_, compile);
+  if (!built) return built.error();
+  (*built)->plan.compilations = compilations_;  // including the fused passes it compiled
+  executor_->invalidate();
+  program_ = std::move(*built);
+  return program_.get();
+}
+
+Result<Plan> Chain::plan(const TextureDesc& input) {
+  auto program = programFor(input);
+  if (!program) return program.error();
+  return (*program)->plan;
+}
+
+Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
+  auto inputDesc = executor_->describe(frame.color);
+  if (!inputDesc) return inputDesc.error();
+  auto program = programFor(*inputDesc);
+  if (!program) return program.error();
+  if (!executor_->realised()) POSTFX_TRY(executor_->realise(**program, effects_));
+  return executor_->run(**program, effects_, frame);
+}
+
+std::span<const IterationReport> Chain::lastIterations() const {
+  if (!program_) return {};
+  return executor_->realised() ? executor_->reports() : std::span<const IterationReport>(program_->reports);
 }
 
 }  // namespace postfx

@@ -3,11 +3,12 @@
 #include <spirv_cross/spirv_cross.hpp>
 
 #include "compiler/spirv_checks.hpp"
+#include "postfx/device_checks.hpp"
 
 namespace postfx {
 namespace {
 
-constexpr uint32_t kMaxTextureSlots = 16;
+constexpr uint32_t kMaxTextureSlots = kMaxPassTextures;  // the one limit (device_checks.hpp)
 
 UniformType uniformTypeOf(const spirv_cross::SPIRType& t) {
   using BT = spirv_cross::SPIRType::BaseType;

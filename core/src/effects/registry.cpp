@@ -174,4 +174,10 @@ Result<std::optional<std::shared_ptr<const EffectDefinition>>> Registry::reloadI
   return Reloaded{std::move(*def)};
 }
 
+Result<CompiledShader> Registry::compileShader(const ShaderSource& source, const CompileOptions& options) {
+  auto compiled = shaders_.compile(source, options);
+  if (!compiled) return compiled.error();
+  return std::move(compiled->shader);
+}
+
 }  // namespace postfx

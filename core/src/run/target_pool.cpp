@@ -1,4 +1,4 @@
-#include "chain/target_pool.hpp"
+#include "run/target_pool.hpp"
 
 namespace postfx {
 

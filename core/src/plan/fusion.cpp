@@ -1,17 +1,8 @@
-// Fusion: consecutive per-pixel effects become one generated HLSL pass.
-//
-// Each per-pixel effect's shader defines `float4 <per_pixel>(float4 c)` and
-// wraps its cbuffer, textures, samplers and main in `#ifndef PFX_FUSED`. The
-// generated pass declares one cbuffer holding every effect's members renamed
-// f<k>_<name> (reserved pfx_ members once), the input at t0 and each effect's
-// resources after it (renamed the same way), includes each effect's shader
-// with #defines mapping its names to the renamed ones, and calls the
-// functions in chain order. The result equals running the effects apart up to
-// the fp16 intermediate they no longer round through.
+// Fusion (see plan/fusion.hpp): the generated source and the cache of fused shaders.
 #include <algorithm>
 #include <sstream>
 
-#include "chain/chain_internal.hpp"
+#include "plan/fusion.hpp"
 
 namespace postfx {
 namespace {
@@ -119,11 +110,18 @@ Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& def
   return fs;
 }
 
-Result<int32_t> Chain::fusedProgramFor(const std::vector<uint32_t>& instances) {
-  std::vector<const EffectDefinition*> defs;
-  for (uint32_t i : instances) defs.push_back(effects_[i]->def.get());
-  for (size_t f = 0; f < fused_.size(); ++f)
-    if (fused_[f]->defs == defs) return int32_t(f);
+void FusionCache::dropStale(std::span<const EffectState> live) {
+  std::erase_if(shaders_, [&](const std::shared_ptr<const FusedShader>& f) {
+    return std::any_of(f->defs.begin(), f->defs.end(), [&](const EffectDefinition* d) {
+      return std::none_of(live.begin(), live.end(), [&](const EffectState& e) { return e.def == d; });
+    });
+  });
+}
+
+Result<std::shared_ptr<const FusedShader>> FusionCache::get(const std::vector<const EffectDefinition*>& defs,
+                                                            const ShaderCompiler& compile) {
+  for (const auto& f : shaders_)
+    if (f->defs == defs) return f;
   auto source = fusedSource(defs);
   if (!source) return source.error();
   std::string label = "<fused:";
@@ -131,15 +129,13 @@ Result<int32_t> Chain::fusedProgramFor(const std::vector<uint32_t>& instances) {
   label += ">";
   CompileOptions options;
   options.resolveInclude = source->resolve;
-  auto compiled = compileShader({label, source->text, ShaderLanguage::Hlsl, ShaderStage::Fragment, "main"}, options);
-  ++compilations_;
+  auto compiled = compile({label, source->text, ShaderLanguage::Hlsl, ShaderStage::Fragment, "main"}, options);
   if (!compiled) return compiled.error();
-  auto fp = std::make_unique<FusedProgram>();
+  auto fp = std::make_shared<FusedShader>();
   fp->defs = defs;
-  for (uint32_t i : instances) fp->handles.push_back(effects_[i]->handle.id);
   fp->shader = std::move(*compiled);
   for (const UniformMember& m : fp->shader.reflection.uniforms) {
-    FusedProgram::Member member;
+    FusedShader::Member member;
     member.slot = {int32_t(m.offset), m.type, m.matrixRowsContiguous};
     bool found = false;
     for (size_t r = 0; r < std::size(kReservedUniforms) && !found; ++r)
@@ -162,8 +158,8 @@ Result<int32_t> Chain::fusedProgramFor(const std::vector<uint32_t>& instances) {
       if (!cp.reflection.textureNames[j].empty())
         fp->resources.push_back({uint32_t(k), cp.inputSources[j].index, cp.desc.inputs[j].filter});
   }
-  fused_.push_back(std::move(fp));
-  return int32_t(fused_.size() - 1);
+  shaders_.push_back(fp);
+  return std::shared_ptr<const FusedShader>(std::move(fp));
 }
 
 }  // namespace postfx

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "plan/texture_desc.hpp"
 #include "postfx/device.hpp"
 
 namespace postfx {
@@ -35,10 +36,5 @@ class TargetPool {
   Device& device_;
   std::vector<Entry> entries_;
 };
-
-inline uint64_t textureBytes(const TextureDesc& d) { return uint64_t(d.width) * d.height * bytesPerPixel(d.format); }
-inline bool sameDesc(const TextureDesc& a, const TextureDesc& b) {
-  return a.width == b.width && a.height == b.height && a.format == b.format;
-}
 
 }  // namespace postfx

@@ -1,0 +1,99 @@
+// The executor's per-effect objects: generated resources and pass pipelines.
+#include <cstring>
+
+#include "postfx/color.hpp"
+#include "run/executor.hpp"
+
+namespace postfx {
+
+Executor::~Executor() {
+  for (auto& f : fused_)
+    for (PipelineHandle& h : f.pipelines)
+      if (h) device_.destroyPipeline(h);
+  if (output_) device_.destroyTexture(output_);
+  if (countChangedPipeline_) device_.destroyPipeline(countChangedPipeline_);
+  if (sumBlocksPipeline_) device_.destroyPipeline(sumBlocksPipeline_);
+}
+
+void Executor::release(EffectObjects& objects) {
+  for (auto& perFormat : objects.pipelines)
+    for (PipelineHandle& h : perFormat)
+      if (h) device_.destroyPipeline(h);
+  objects.pipelines.clear();
+  for (auto& r : objects.resources)
+    if (r.texture) device_.destroyTexture(r.texture);
+  objects.resources.clear();
+  for (auto& h : objects.history)
+    for (TextureHandle& t : h.texture)
+      if (t) device_.destroyTexture(t), t = {};
+  objects.history.clear();
+}
+
+Status Executor::prepareResources(EffectInstance& inst) {
+  const EffectDescription& d = inst.def->desc;
+  for (size_t i = 0; i < inst.objects.resources.size(); ++i) {
+    EffectObjects::Resource& r = inst.objects.resources[i];
+    if (!r.dirty) continue;
+    r.generator->generate(d, d.resources[i], inst.values, r.texels);
+    if (r.format == Format::RGBA32F) {
+      std::memcpy(r.upload.data(), r.texels.data(), r.texels.size() * sizeof(float));
+    } else {
+      for (size_t k = 0; k < r.texels.size(); ++k) {
+        const uint16_t h = floatToHalf(r.texels[k]);
+        std::memcpy(r.upload.data() + k * 2, &h, 2);
+      }
+    }
+    POSTFX_TRY(device_.upload(r.texture, r.upload));
+    r.dirty = false;
+  }
+  return okStatus();
+}
+
+Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIndex, Format format) {
+  PipelineHandle& slot = inst.objects.pipelines[passIndex][size_t(format)];
+  if (slot) return slot;
+  const CompiledPass& cp = inst.def->passes[passIndex];
+  PipelineDesc desc;
+  desc.vertexSpirv = registry_.vertexShader(cp.reflection.readsTexcoord);
+  desc.fragmentSpirv = cp.spirv;
+  desc.fragmentEntry = cp.desc.entry;
+  desc.textureCount = uint32_t(cp.desc.inputs.size());
+  desc.uniformBytes = cp.reflection.uniformBytes;
+  desc.targetFormat = format;
+  desc.debugName = inst.def->desc.name + "." + cp.desc.name;
+  auto p = device_.createPipeline(desc);
+  if (!p) return p.error();
+  slot = *p;
+  return slot;
+}
+
+Status Executor::createObjects(EffectInstance& inst, Format intermediateFormat) {
+  EffectObjects& objects = inst.objects;
+  const EffectDescription& d = inst.def->desc;
+  auto fail = [&](Error e) -> Status {
+    release(objects);
+    return e;
+  };
+  for (const auto& r : d.resources) {
+    EffectObjects::Resource res;
+    res.generator = findGenerator(r.generator);
+    res.format = r.format;
+    res.texels.assign(size_t(r.width) * r.height * 4, 0.0f);
+    res.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
+    auto tex = device_.createTexture({r.width, r.height, r.format});
+    if (!tex) return fail(tex.error());
+    res.texture = *tex;
+    objects.resources.push_back(std::move(res));
+  }
+  if (auto s = prepareResources(inst); !s) return fail(s.error());
+  objects.pipelines.assign(inst.def->passes.size(), {});
+  objects.history.assign(inst.def->passes.size(), {});
+  for (size_t i = 0; i < inst.def->passes.size(); ++i) {
+    const CompiledPass& cp = inst.def->passes[i];
+    auto p = pipelineFor(inst, i, cp.desc.format.value_or(intermediateFormat));
+    if (!p) return fail(p.error());
+  }
+  return okStatus();
+}
+
+}  // namespace postfx
