@@ -55,7 +55,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_auto_exposure.cpp
     reference/reference_bloom.cpp
     reference/reference_resample.cpp
-    reference/reference_motion_blur.cpp)
+    reference/reference_motion_blur.cpp
+    reference/reference_lens.cpp)
   target_include_directories(postfx_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -88,6 +89,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/host_integration_test.cpp
     gpu/bloom_test.cpp
     gpu/resample_cross_backend_test.cpp
+    gpu/lens_effects_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_depth_of_field.cpp

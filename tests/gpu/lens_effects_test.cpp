@@ -1,0 +1,291 @@
+// The lens and film effects (vignette, chromatic_aberration, film_grain, cas)
+// on every backend against their double-precision references
+// (reference_lens.*), GL against Vulkan, the identities at their "off"
+// parameters, and film grain's frame seed.
+//
+// Inputs: the standard images (gradient 256x64, noise 97x61, photo-like
+// 128x96), the odd-size photo set without the two big ones (97x61, 3x517),
+// and a 1x1 noise pixel; formats RGBA8 UNORM and sRGB, RGBA16F, RGBA32F
+// (float inputs carry an HDR highlight of 6).
+//
+// Tolerances, per value (err = |gpu - reference as the target stores it|):
+// - 8-bit: 1 LSB. The reference rounds to nearest, the GPU rounds its fp32
+//   value: only values within fp32 noise of a rounding boundary may land on
+//   the neighbouring code. (sRGB: the reference starts from the hardware's
+//   decode of the input, as in effects_test.cpp.)
+// - RGBA16F: 2 fp16 ulps at the reference's magnitude (llvmpipe rounds fp16
+//   writes toward zero, plus fp32 arithmetic: tan, sqrt, division) + slack.
+// - RGBA32F: 2e-5 * max(1, |ref|) + slack.
+// slack is 0 except for chromatic_aberration: its sample positions (up to
+// ~520 texels on 3x517) are computed in fp32, whose ulp there is 6.1e-5
+// texel; a few roundings of the position times a neighbour difference of up
+// to 6 (the HDR highlight) give 1e-3 at the very worst; measured errors are
+// printed.
+// GL vs Vulkan: 8-bit bit-identical, float formats within 1 fp16 ulp (the
+// rule of cross_backend_test.cpp); the number of differing pixels is printed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+#include "postfx/support/test_images.hpp"
+#include "reference/reference_lens.hpp"
+#include "support/compare.hpp"
+#include "support/gpu_fixture.hpp"
+
+namespace postfx::testing {
+namespace {
+
+struct LensCase {
+  std::string id;
+  std::vector<EffectStep> steps;
+  std::function<PixelsD(const PixelsD&)> reference;
+  double slack = 0.0;  // absolute, see the header
+};
+
+const std::vector<LensCase>& lensCases() {
+  using namespace reference;
+  static const std::vector<LensCase> cases = [] {
+    std::vector<LensCase> c;
+    c.push_back({"vignette_natural", {{"vignette", {}}}, [](const PixelsD& in) { return vignette(in, {}); }});
+    c.push_back({"vignette_natural_wide_half",
+                 {{"vignette", {{"fov_y", 120.0}, {"strength", 0.5}}}},
+                 [](const PixelsD& in) {
+                   VignetteParams p;
+                   p.fovY = 120, p.strength = 0.5;
+                   return vignette(in, p);
+                 }});
+    c.push_back({"vignette_artistic",
+                 {{"vignette", {{"mode", std::string("artistic")}, {"radius", 0.3}, {"softness", 0.6}}}},
+                 [](const PixelsD& in) {
+                   VignetteParams p;
+                   p.mode = "artistic", p.radius = 0.3, p.softness = 0.6;
+                   return vignette(in, p);
+                 }});
+    c.push_back({"vignette_artistic_hard",
+                 {{"vignette", {{"mode", std::string("artistic")}, {"radius", 0.8}, {"softness", 0.0}, {"strength", 0.75}}}},
+                 [](const PixelsD& in) {
+                   VignetteParams p;
+                   p.mode = "artistic", p.radius = 0.8, p.softness = 0, p.strength = 0.75;
+                   return vignette(in, p);
+                 }});
+    for (double amount : {2.0, -5.0, 24.0})
+      c.push_back({"chromatic_aberration_" + std::to_string(int(amount)),
+                   {{"chromatic_aberration", {{"amount", amount}}}},
+                   [amount](const PixelsD& in) { return chromaticAberration(in, amount); }, 1e-3});
+    c.push_back({"film_grain_default", {{"film_grain", {}}}, [](const PixelsD& in) { return filmGrain(in, {}); }});
+    c.push_back({"film_grain_seed7_full_response",
+                 {{"film_grain", {{"seed", 7}, {"amount", 0.2}, {"response", 1.0}}}},
+                 [](const PixelsD& in) {
+                   FilmGrainParams p;
+                   p.seed = 7, p.amount = 0.2, p.response = 1;
+                   return filmGrain(in, p);
+                 }});
+    c.push_back({"film_grain_flat", {{"film_grain", {{"response", 0.0}, {"amount", 0.1}, {"seed", 123456}}}},
+                 [](const PixelsD& in) {
+                   FilmGrainParams p;
+                   p.response = 0, p.amount = 0.1, p.seed = 123456;
+                   return filmGrain(in, p);
+                 }});
+    for (double s : {0.0, 0.4, 1.0})
+      c.push_back({"cas_" + std::to_string(int(s * 10)), {{"cas", {{"sharpness", s}}}},
+                   [s](const PixelsD& in) { return cas(in, s); }});
+    return c;
+  }();
+  return cases;
+}
+
+std::vector<support::NamedImage> lensInputs(Format format) {
+  const double highlight = isFloat(format) ? 6.0 : 1.0;
+  std::vector<support::NamedImage> in = {{"gradient", support::gradient(256, 64)},
+                                         {"noise", support::noise(97, 61, 7)},
+                                         {"photo", support::photoLike(128, 96, highlight)},
+                                         {"odd_1x1", support::noise(1, 1, 3)}};
+  for (auto& img : support::photoSet(highlight, false)) in.push_back(std::move(img));
+  return in;
+}
+
+const Format kFormats[] = {Format::RGBA8_UNORM, Format::RGBA8_SRGB, Format::RGBA16F, Format::RGBA32F};
+
+struct Measured {
+  double worst = 0;       // largest err / bound
+  double maxAbs = 0;      // largest err
+  double maxLsbOrUlp = 0; // 8-bit: codes; 16F: fp16 ulps; 32F: 0
+  std::string where;
+};
+
+// Per value: err <= bound (header); returns the measurement.
+Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, const std::string& what) {
+  Measured m;
+  const PixelsD out = decode(gpu);
+  const PixelsD expected = decode(encode(refPixels, gpu.format));
+  EXPECT_EQ(out.rgba.size(), expected.rgba.size()) << what;
+  if (out.rgba.size() != expected.rgba.size()) return m;
+  for (size_t i = 0; i < out.rgba.size(); ++i) {
+    const double a = out.rgba[i], e = expected.rgba[i];
+    if (!std::isfinite(a) || !std::isfinite(e)) {
+      EXPECT_TRUE(std::isfinite(a) == std::isfinite(e)) << what << ": value " << i << ": " << a << " vs " << e;
+      continue;
+    }
+    const double err = std::fabs(a - e);
+    double bound, unit = 0;
+    if (!isFloat(gpu.format)) {
+      // 1 LSB in code space: sRGB codes are compared after decoding, so
+      // measure in codes by re-encoding both.
+      const Image one = encode(PixelsD{1, 1, {a, 0, 0, 0}}, gpu.format);
+      const Image two = encode(PixelsD{1, 1, {e, 0, 0, 0}}, gpu.format);
+      unit = std::fabs(double(one.bytes[0]) - double(two.bytes[0]));
+      bound = 1.0;
+      m.maxLsbOrUlp = std::max(m.maxLsbOrUlp, unit);
+      const double ratio = unit / bound;
+      if (ratio > m.worst) {
+        m.worst = ratio;
+        m.where = "value " + std::to_string(i) + ": " + std::to_string(a) + " vs " + std::to_string(e);
+      }
+      m.maxAbs = std::max(m.maxAbs, err);
+      continue;
+    }
+    if (gpu.format == Format::RGBA16F) {
+      bound = 2.0 * halfUlp(e) + slack;
+      m.maxLsbOrUlp = std::max(m.maxLsbOrUlp, err / halfUlp(e));
+    } else {
+      bound = 2e-5 * std::max(1.0, std::fabs(e)) + slack;
+    }
+    m.maxAbs = std::max(m.maxAbs, err);
+    if (err / bound > m.worst) {
+      m.worst = err / bound;
+      std::ostringstream s;
+      s << "value " << i << " (pixel " << i / 4 % out.width << "," << i / 4 / out.width << " ch" << i % 4 << "): " << a
+        << " vs " << e;
+      m.where = s.str();
+    }
+  }
+  EXPECT_LE(m.worst, 1.0) << what << ": worst " << m.where;
+  return m;
+}
+
+class LensEffectVsReference : public BackendTest {};
+
+TEST_P(LensEffectVsReference, EveryCaseEveryFormatMatchesTheReference) {
+  for (const LensCase& c : lensCases())
+    for (Format format : kFormats) {
+      Measured worst;
+      std::string worstInput;
+      for (const auto& input : lensInputs(format)) {
+        const Image in = encode(input.pixels, format);
+        const Image gpu = runChain(device(), testRegistry(), in, c.steps);
+        ASSERT_FALSE(gpu.bytes.empty()) << c.id;
+        const PixelsD view =
+            isSrgb(format) ? decode(runChain(device(), testRegistry(), in, {{"copy", {}}}, Format::RGBA32F)) : decode(in);
+        const Measured m =
+            checkAgainst(gpu, c.reference(view), c.slack, GetParam() + " " + c.id + " " + std::string(toString(format)) + " " + input.id);
+        if (m.worst >= worst.worst) worst = m, worstInput = input.id;
+      }
+      std::cout << "  [lens] " << GetParam() << " " << c.id << " " << toString(format) << ": max abs " << worst.maxAbs
+                << (isFloat(format) ? (format == Format::RGBA16F ? ", max fp16 ulp " : "") : ", max LSB ")
+                << (format == Format::RGBA32F ? std::string() : std::to_string(worst.maxLsbOrUlp))
+                << ", worst/bound " << worst.worst << " (" << worstInput << " " << worst.where << ")\n";
+    }
+}
+
+// strength / amount 0: culled by the plan, and (cull off) the shader itself
+// returns its input bit for bit.
+TEST_P(LensEffectVsReference, OffParametersAreTheIdentity) {
+  const std::vector<EffectStep> offs = {{"vignette", {{"strength", 0.0}}},
+                                        {"vignette", {{"strength", 0.0}, {"mode", std::string("artistic")}}},
+                                        {"chromatic_aberration", {{"amount", 0.0}}},
+                                        {"film_grain", {{"amount", 0.0}}}};
+  for (const EffectStep& step : offs)
+    for (Format format : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F})
+      for (const auto& input : lensInputs(format)) {
+        const Image in = encode(input.pixels, format);
+        for (bool cull : {true, false}) {
+          ChainOptions options;
+          options.cull = cull;
+          const Image out = runChainWith(device(), testRegistry(), in, {step}, options);
+          const Difference d = compare(out, in);
+          EXPECT_EQ(d.differingPixels, 0u) << step.name << " cull " << cull << " " << toString(format) << " "
+                                           << input.id << ": " << describe(d);
+        }
+        if (std::string(input.id) == "noise" && format == Format::RGBA16F)
+          std::cout << "  [lens] " << GetParam() << " " << step.name << " off: identical (culled and computed)\n";
+      }
+}
+
+// One frame of film grain at `time` seconds.
+Image grainAt(Device& device, const Image& in, const ParamOverrides& params, double time) {
+  Chain chain(device, testRegistry(), {});
+  if (auto h = chain.insert("film_grain", params); !h) {
+    ADD_FAILURE() << h.error().describe();
+    return {};
+  }
+  auto tex = device.createTexture({in.width, in.height, in.format});
+  EXPECT_TRUE(bool(tex));
+  if (!tex) return {};
+  EXPECT_TRUE(bool(device.upload(*tex, in.bytes)));
+  auto result = chain.apply({*tex, time, 0.0});
+  EXPECT_TRUE(bool(result));
+  Image out;
+  if (result) {
+    out = Image(in.width, in.height, in.format);
+    EXPECT_TRUE(bool(device.download(*result, out.bytes)));
+  }
+  device.destroyTexture(*tex);
+  return out;
+}
+
+// The frame seed is seed + floor(time * rate): time 1.5 s at 24/s is seed + 36;
+// the pattern changes with the frame and is fixed with rate 0.
+TEST_P(LensEffectVsReference, FilmGrainFrameSeedFollowsTime) {
+  const Image in = encode(support::photoLike(128, 96, 6.0), Format::RGBA32F);
+  const ParamOverrides base = {{"amount", 0.1}, {"seed", 5}};
+  const Image atTime = grainAt(device(), in, base, 1.5);
+  const Image explicitSeed = grainAt(device(), in, {{"amount", 0.1}, {"seed", 41}}, 0.0);
+  const Image nextFrame = grainAt(device(), in, base, 1.5 + 1.0 / 24.0 + 1e-4);
+  const Image frozen0 = grainAt(device(), in, {{"amount", 0.1}, {"seed", 5}, {"rate", 0.0}}, 0.0);
+  const Image frozen1 = grainAt(device(), in, {{"amount", 0.1}, {"seed", 5}, {"rate", 0.0}}, 100.25);
+  ASSERT_FALSE(atTime.bytes.empty() || explicitSeed.bytes.empty() || nextFrame.bytes.empty());
+  EXPECT_EQ(compare(atTime, explicitSeed).differingPixels, 0u);
+  EXPECT_GT(compare(atTime, nextFrame).differingPixels, in.width * in.height / 2);
+  EXPECT_EQ(compare(frozen0, frozen1).differingPixels, 0u);
+  reference::FilmGrainParams p;
+  p.amount = 0.1, p.seed = 5, p.time = 1.5;
+  const Measured m = checkAgainst(atTime, reference::filmGrain(decode(in), p), 0.0, GetParam() + " grain at 1.5 s");
+  std::cout << "  [lens] " << GetParam() << " film_grain at t=1.5 s: max abs " << m.maxAbs
+            << "; t=1.5 == seed+36: yes; next frame differs in " << compare(atTime, nextFrame).differingPixels << " of "
+            << in.width * in.height << " pixels\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, LensEffectVsReference, ::testing::ValuesIn(backendNames()), backendParamName);
+
+TEST(LensEffectsCrossBackend, GlMatchesVulkan) {
+  TestBackend& vk = sharedBackend("vulkan");
+  DebugMessageGuard vkGuard(vk);
+  for (const std::string gl : {"glspirv", "glglsl"}) {
+    TestBackend& other = sharedBackend(gl);
+    DebugMessageGuard glGuard(other);
+    for (const LensCase& c : lensCases())
+      for (Format format : kFormats) {
+        size_t differing = 0;
+        double maxUlp = 0, maxAbs = 0;
+        for (const auto& input : lensInputs(format)) {
+          const Image in = encode(input.pixels, format);
+          const Image a = runChain(vk.device(), testRegistry(), in, c.steps);
+          const Image b = runChain(other.device(), testRegistry(), in, c.steps);
+          const Difference d = compare(b, a);
+          differing += d.differingPixels;
+          maxUlp = std::max(maxUlp, d.maxUlpHalf), maxAbs = std::max(maxAbs, d.maxAbs);
+          EXPECT_EQ(d.nonFinite, 0u) << gl << " " << c.id << " " << input.id;
+          if (!isFloat(format)) EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id << " " << input.id << ": " << describe(d);
+          else EXPECT_LE(d.maxUlpHalf, 1.0) << gl << " " << c.id << " " << input.id << ": " << describe(d);
+        }
+        std::cout << "  [cross] " << gl << " " << c.id << " " << toString(format) << ": differing pixels " << differing
+                  << ", max abs " << maxAbs << ", max fp16 ulp " << maxUlp << " (vs vulkan)\n";
+      }
+  }
+}
+
+}  // namespace
+}  // namespace postfx::testing

@@ -1,0 +1,104 @@
+#include "reference/reference_lens.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace postfx::reference {
+
+PixelsD vignette(const PixelsD& in, const VignetteParams& p) {
+  PixelsD out = in;
+  const double hx = in.width / 2.0, hy = in.height / 2.0;
+  const double focal = hy / std::tan(p.fovY * std::numbers::pi / 180.0 / 2.0);
+  const double halfDiagonal = std::sqrt(hx * hx + hy * hy);
+  for (uint32_t y = 0; y < in.height; ++y)
+    for (uint32_t x = 0; x < in.width; ++x) {
+      const double dx = x + 0.5 - hx, dy = y + 0.5 - hy;
+      double f;
+      if (p.mode == "natural") {
+        const double s = 1.0 + (dx * dx + dy * dy) / (focal * focal);
+        f = 1.0 / (s * s);
+      } else {
+        const double r = std::sqrt(dx * dx + dy * dy) / halfDiagonal;
+        const double t = p.softness > 0 ? std::clamp((r - p.radius) / p.softness, 0.0, 1.0) : (r > p.radius ? 1.0 : 0.0);
+        f = 1.0 - t * t * (3.0 - 2.0 * t);
+      }
+      const double k = 1.0 - p.strength * (1.0 - f);
+      for (int c = 0; c < 3; ++c) out.at(x, y)[c] = in.at(x, y)[c] * k;
+    }
+  return out;
+}
+
+double sampleClamped(const PixelsD& in, double x, double y, int k) {
+  const double px = std::clamp(x, 0.5, in.width - 0.5) - 0.5, py = std::clamp(y, 0.5, in.height - 0.5) - 0.5;
+  const double cx = std::floor(px), cy = std::floor(py);
+  const double fx = px - cx, fy = py - cy;
+  const uint32_t x0 = uint32_t(cx), y0 = uint32_t(cy);
+  const uint32_t x1 = std::min(x0 + 1, in.width - 1), y1 = std::min(y0 + 1, in.height - 1);
+  const double a = in.at(x0, y0)[k], b = in.at(x1, y0)[k], c = in.at(x0, y1)[k], d = in.at(x1, y1)[k];
+  const double top = a + (b - a) * fx, bottom = c + (d - c) * fx;
+  return top + (bottom - top) * fy;
+}
+
+PixelsD chromaticAberration(const PixelsD& in, double amount) {
+  PixelsD out = in;
+  const double hx = in.width / 2.0, hy = in.height / 2.0;
+  const double k = amount / std::sqrt(hx * hx + hy * hy);
+  for (uint32_t y = 0; y < in.height; ++y)
+    for (uint32_t x = 0; x < in.width; ++x) {
+      const double dx = x + 0.5 - hx, dy = y + 0.5 - hy;
+      out.at(x, y)[0] = sampleClamped(in, hx + dx * (1 - k), hy + dy * (1 - k), 0);
+      out.at(x, y)[2] = sampleClamped(in, hx + dx * (1 + k), hy + dy * (1 + k), 2);
+    }
+  return out;
+}
+
+uint32_t hash32(uint32_t x) {
+  x ^= x >> 16;
+  x *= 0x7feb352dU;
+  x ^= x >> 15;
+  x *= 0x846ca68bU;
+  x ^= x >> 16;
+  return x;
+}
+
+PixelsD filmGrain(const PixelsD& in, const FilmGrainParams& p) {
+  PixelsD out = in;
+  // The shader computes floor(float(time) * rate) in fp32; the test times are
+  // exact in fp32 and their products with the rates are exact too.
+  const uint32_t frame = p.seed + uint32_t(std::floor(p.time * p.rate));
+  const auto unit = [](uint32_t h) { return double(h >> 8) / 16777216.0; };
+  for (uint32_t y = 0; y < in.height; ++y)
+    for (uint32_t x = 0; x < in.width; ++x) {
+      const uint32_t h1 = hash32(x ^ hash32(y ^ hash32(frame)));
+      const double n = unit(h1) + unit(hash32(h1)) - 1.0;
+      const double* c = in.at(x, y);
+      const auto sat = [](double v) { return std::clamp(v, 0.0, 1.0); };
+      const double l = 0.2126 * sat(c[0]) + 0.7152 * sat(c[1]) + 0.0722 * sat(c[2]);
+      const double w = 1.0 - p.response + p.response * 4.0 * l * (1.0 - l);
+      for (int k = 0; k < 3; ++k) out.at(x, y)[k] = c[k] + p.amount * w * n;
+    }
+  return out;
+}
+
+PixelsD cas(const PixelsD& in, double sharpness) {
+  PixelsD out = in;
+  const double peak = -1.0 / (8.0 + (5.0 - 8.0) * sharpness);
+  const auto load = [&](int x, int y, int k) {
+    x = std::clamp(x, 0, int(in.width) - 1), y = std::clamp(y, 0, int(in.height) - 1);
+    return std::clamp(in.at(uint32_t(x), uint32_t(y))[k], 0.0, 1.0);
+  };
+  for (int y = 0; y < int(in.height); ++y)
+    for (int x = 0; x < int(in.width); ++x)
+      for (int k = 0; k < 3; ++k) {
+        const double b = load(x, y - 1, k), d = load(x - 1, y, k), e = load(x, y, k), f = load(x + 1, y, k),
+                     h = load(x, y + 1, k);
+        const double mn = std::min({b, d, e, f, h}), mx = std::max({b, d, e, f, h});
+        const double amp = mx > 0 ? std::sqrt(std::clamp(std::min(mn, 1.0 - mx) / mx, 0.0, 1.0)) : 0.0;
+        const double w = amp * peak;
+        out.at(uint32_t(x), uint32_t(y))[k] = std::clamp((w * (b + d + f + h) + e) / (1.0 + 4.0 * w), 0.0, 1.0);
+      }
+  return out;
+}
+
+}  // namespace postfx::reference
