@@ -16,11 +16,14 @@
 // - RGBA16F: 2 fp16 ulps at the reference's magnitude (llvmpipe rounds fp16
 //   writes toward zero, plus fp32 arithmetic: tan, sqrt, division) + slack.
 // - RGBA32F: 2e-5 * max(1, |ref|) + slack.
-// slack is 0 except for chromatic_aberration: its sample positions (up to
+// slack is 0 except for the resampling effects (chromatic_aberration,
+// deband, lens_distortion: 1e-3, 1e-3, 2e-3): their sample positions (up to
 // ~520 texels on 3x517) are computed in fp32, whose ulp there is 6.1e-5
 // texel; a few roundings of the position times a neighbour difference of up
 // to 6 (the HDR highlight) give 1e-3 at the very worst; measured errors are
-// printed.
+// printed. lens_distortion adds the fp32 Newton steps of its inverse.
+// deband's hard threshold: values whose reference decision lies within 1e-4
+// of the threshold are not compared (counted, printed, at most 1 %).
 // GL vs Vulkan: 8-bit bit-identical, float formats within 1 fp16 ulp (the
 // rule of cross_backend_test.cpp); the number of differing pixels is printed.
 #include <gtest/gtest.h>
@@ -43,7 +46,14 @@ struct LensCase {
   std::vector<EffectStep> steps;
   std::function<PixelsD(const PixelsD&)> reference;
   double slack = 0.0;  // absolute, see the header
+  // Values whose reference took a hard decision within fp32 noise of its
+  // threshold (deband): not compared, counted and printed.
+  std::function<std::vector<bool>(const PixelsD&)> ambiguous;
 };
+
+// Deband's threshold decisions: fp32 sample positions (~1e-5 texel) times
+// neighbour differences up to 1, plus fp32 sums: 1e-4 covers it.
+constexpr double kDebandMargin = 1e-4;
 
 const std::vector<LensCase>& lensCases() {
   using namespace reference;
@@ -92,6 +102,27 @@ const std::vector<LensCase>& lensCases() {
     for (double s : {0.0, 0.4, 1.0})
       c.push_back({"cas_" + std::to_string(int(s * 10)), {{"cas", {{"sharpness", s}}}},
                    [s](const PixelsD& in) { return cas(in, s); }});
+    const auto debandCase = [&c](const std::string& id, const DebandParams& p, const ParamOverrides& o) {
+      c.push_back({id, {{"deband", o}}, [p](const PixelsD& in) { return deband(in, p); }, 1e-3,
+                   [p](const PixelsD& in) {
+                     std::vector<bool> a;
+                     deband(in, p, &a, kDebandMargin);
+                     return a;
+                   }});
+    };
+    debandCase("deband_default", {}, {});
+    debandCase("deband_strong", {0.02, 8.0, 4, 0.004, 3},
+               {{"threshold", 0.02}, {"range", 8.0}, {"iterations", 4}, {"dither", 0.004}, {"seed", 3}});
+    debandCase("deband_no_dither_wide", {0.01, 40.0, 2, 0.0, 0},
+               {{"threshold", 0.01}, {"range", 40.0}, {"iterations", 2}, {"dither", 0.0}});
+    const auto lensCase = [&c](const std::string& id, const LensDistortionParams& p) {
+      c.push_back({id, {{"lens_distortion", {{"k1", p.k1}, {"k2", p.k2}, {"invert", p.invert}}}},
+                   [p](const PixelsD& in) { return lensDistortion(in, p); }, 2e-3});
+    };
+    lensCase("lens_distortion_barrel", {0.1, 0.0, false});
+    lensCase("lens_distortion_pincushion_k2", {-0.2, 0.05, false});
+    lensCase("lens_distortion_invert", {0.3, 0.1, true});
+    lensCase("lens_distortion_invert_negative", {-0.15, 0.0, true});
     return c;
   }();
   return cases;
@@ -114,16 +145,22 @@ struct Measured {
   double maxAbs = 0;      // largest err
   double maxLsbOrUlp = 0; // 8-bit: codes; 16F: fp16 ulps; 32F: 0
   std::string where;
+  size_t skipped = 0;     // ambiguous values not compared
 };
 
 // Per value: err <= bound (header); returns the measurement.
-Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, const std::string& what) {
+Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, const std::string& what,
+                      const std::vector<bool>* skip = nullptr) {
   Measured m;
   const PixelsD out = decode(gpu);
   const PixelsD expected = decode(encode(refPixels, gpu.format));
   EXPECT_EQ(out.rgba.size(), expected.rgba.size()) << what;
   if (out.rgba.size() != expected.rgba.size()) return m;
   for (size_t i = 0; i < out.rgba.size(); ++i) {
+    if (skip && (*skip)[i]) {
+      ++m.skipped;
+      continue;
+    }
     const double a = out.rgba[i], e = expected.rgba[i];
     if (!std::isfinite(a) || !std::isfinite(e)) {
       EXPECT_TRUE(std::isfinite(a) == std::isfinite(e)) << what << ": value " << i << ": " << a << " vs " << e;
@@ -173,20 +210,31 @@ TEST_P(LensEffectVsReference, EveryCaseEveryFormatMatchesTheReference) {
     for (Format format : kFormats) {
       Measured worst;
       std::string worstInput;
+      size_t skipped = 0, values = 0;
       for (const auto& input : lensInputs(format)) {
         const Image in = encode(input.pixels, format);
         const Image gpu = runChain(device(), testRegistry(), in, c.steps);
         ASSERT_FALSE(gpu.bytes.empty()) << c.id;
         const PixelsD view =
             isSrgb(format) ? decode(runChain(device(), testRegistry(), in, {{"copy", {}}}, Format::RGBA32F)) : decode(in);
-        const Measured m =
-            checkAgainst(gpu, c.reference(view), c.slack, GetParam() + " " + c.id + " " + std::string(toString(format)) + " " + input.id);
+        const std::vector<bool> skip = c.ambiguous ? c.ambiguous(view) : std::vector<bool>();
+        const Measured m = checkAgainst(gpu, c.reference(view), c.slack,
+                                        GetParam() + " " + c.id + " " + std::string(toString(format)) + " " + input.id,
+                                        c.ambiguous ? &skip : nullptr);
+        skipped += m.skipped, values += view.rgba.size();
         if (m.worst >= worst.worst) worst = m, worstInput = input.id;
       }
+      // Ambiguous decisions must stay rare, or the comparison says little
+      // (the 1e-4 margin takes 0.2-0.4 % of the values on these images).
+      EXPECT_LE(skipped, values / 100) << c.id << " " << toString(format);
       std::cout << "  [lens] " << GetParam() << " " << c.id << " " << toString(format) << ": max abs " << worst.maxAbs
                 << (isFloat(format) ? (format == Format::RGBA16F ? ", max fp16 ulp " : "") : ", max LSB ")
                 << (format == Format::RGBA32F ? std::string() : std::to_string(worst.maxLsbOrUlp))
-                << ", worst/bound " << worst.worst << " (" << worstInput << " " << worst.where << ")\n";
+                << ", worst/bound " << worst.worst << " (" << worstInput << " " << worst.where << ")"
+                << (c.ambiguous ? ", threshold-ambiguous values skipped " + std::to_string(skipped) + " of " +
+                                      std::to_string(values)
+                                : std::string())
+                << "\n";
     }
 }
 
@@ -196,7 +244,10 @@ TEST_P(LensEffectVsReference, OffParametersAreTheIdentity) {
   const std::vector<EffectStep> offs = {{"vignette", {{"strength", 0.0}}},
                                         {"vignette", {{"strength", 0.0}, {"mode", std::string("artistic")}}},
                                         {"chromatic_aberration", {{"amount", 0.0}}},
-                                        {"film_grain", {{"amount", 0.0}}}};
+                                        {"film_grain", {{"amount", 0.0}}},
+                                        {"deband", {{"threshold", 0.0}, {"dither", 0.0}, {"iterations", 3}}},
+                                        {"lens_distortion", {{"k1", 0.0}, {"k2", 0.0}}},
+                                        {"lens_distortion", {{"k1", 0.0}, {"k2", 0.0}, {"invert", true}}}};
   for (const EffectStep& step : offs)
     for (Format format : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F})
       for (const auto& input : lensInputs(format)) {
@@ -256,6 +307,83 @@ TEST_P(LensEffectVsReference, FilmGrainFrameSeedFollowsTime) {
   std::cout << "  [lens] " << GetParam() << " film_grain at t=1.5 s: max abs " << m.maxAbs
             << "; t=1.5 == seed+36: yes; next frame differs in " << compare(atTime, nextFrame).differingPixels << " of "
             << in.width * in.height << " pixels\n";
+}
+
+// lens_distortion then its inverse (same k1, k2, rgba32f between them) gives
+// the input back wherever no sample was clamped: on the gradient (linear
+// ramps, which bilinear interpolation reproduces exactly) the residual is the
+// inverse's accuracy. Bound 1e-4 (fp32 positions and Newton steps, measured
+// below).
+TEST_P(LensEffectVsReference, LensDistortionThenInvertIsTheIdentityInside) {
+  const PixelsD pixels = support::gradient(128, 96);
+  const Image in = encode(pixels, Format::RGBA32F);
+  for (const auto& [k1, k2] : {std::pair{0.2, 0.05}, std::pair{-0.15, 0.0}, std::pair{0.5, 0.2}}) {
+    ChainOptions options;
+    options.intermediateFormat = Format::RGBA32F;
+    const Image out = runChainWith(device(), testRegistry(), in,
+                                   {{"lens_distortion", {{"k1", k1}, {"k2", k2}}},
+                                    {"lens_distortion", {{"k1", k1}, {"k2", k2}, {"invert", true}}}},
+                                   options);
+    ASSERT_FALSE(out.bytes.empty());
+    const PixelsD o = decode(out);
+    const double cx = 64, cy = 48, n = std::sqrt(cx * cx + cy * cy);
+    const auto inside = [&](double x, double y) { return x >= 0.5 && x <= 127.5 && y >= 0.5 && y <= 95.5; };
+    double worst = 0;
+    size_t checked = 0;
+    for (uint32_t y = 0; y < 96; ++y)
+      for (uint32_t x = 0; x < 128; ++x) {
+        // Where the inverse read the intermediate, and whether each of the
+        // four texels it interpolated read the input without clamping.
+        const double ux = (x + 0.5 - cx) / n, uy = (y + 0.5 - cy) / n, rho = std::hypot(ux, uy);
+        const double s = rho > 0 ? reference::radialInverse(rho, k1, k2) / rho : 1.0;
+        const double px = cx + n * ux * s, py = cy + n * uy * s;
+        bool clean = inside(px, py);
+        for (double tx : {std::floor(px - 0.5) + 0.5, std::floor(px - 0.5) + 1.5})
+          for (double ty : {std::floor(py - 0.5) + 0.5, std::floor(py - 0.5) + 1.5}) {
+            const double vx = (tx - cx) / n, vy = (ty - cy) / n, g = 1 + k1 * (vx * vx + vy * vy) + k2 * std::pow(vx * vx + vy * vy, 2);
+            clean = clean && inside(cx + n * vx * g, cy + n * vy * g);
+          }
+        if (!clean) continue;
+        ++checked;
+        for (int k = 0; k < 4; ++k) worst = std::max(worst, std::fabs(o.at(x, y)[k] - pixels.at(x, y)[k]));
+      }
+    EXPECT_GT(checked, 1000u);
+    EXPECT_LE(worst, 1e-4) << "k1 " << k1 << " k2 " << k2;
+    std::cout << "  [lens] " << GetParam() << " lens_distortion k1 " << k1 << " k2 " << k2
+              << " then invert: max abs " << worst << " over " << checked << " unclamped pixels of 12288\n";
+  }
+}
+
+// A banded ramp (64 levels, 4 pixels each) comes closer to the smooth ramp
+// through the bands' centres, (x - 1.5) / 252: the mean distance (1/252 for
+// the bands) must drop below 60 % of it; a hard edge (0 | 1) is kept exactly.
+TEST_P(LensEffectVsReference, DebandSmoothsBandsAndKeepsEdges) {
+  PixelsD p{256, 16, std::vector<double>(256 * 16 * 4)};
+  for (uint32_t y = 0; y < 16; ++y)
+    for (uint32_t x = 0; x < 256; ++x) {
+      const double band = std::floor(x / 4.0) / 63.0;
+      double* c = p.at(x, y);
+      c[0] = c[1] = c[2] = y < 12 ? band : (x < 128 ? 0.0 : 1.0);
+      c[3] = 1;
+    }
+  const Image in = encode(p, Format::RGBA16F);
+  const Image out = runChain(device(), testRegistry(), in,
+                             {{"deband", {{"threshold", 0.02}, {"range", 8.0}, {"iterations", 2}, {"dither", 0.0}}}});
+  ASSERT_FALSE(out.bytes.empty());
+  const PixelsD o = decode(out), banded = decode(in);
+  double before = 0, after = 0;
+  size_t count = 0;
+  for (uint32_t y = 0; y < 10; ++y)
+    for (uint32_t x = 12; x < 244; ++x) {
+      const double ideal = (x - 1.5) / 252.0;
+      before += std::fabs(banded.at(x, y)[0] - ideal), after += std::fabs(o.at(x, y)[0] - ideal), ++count;
+    }
+  before /= double(count), after /= double(count);
+  EXPECT_LT(after, 0.6 * before);
+  EXPECT_EQ(o.at(127, 14)[0], 0.0);
+  EXPECT_EQ(o.at(128, 14)[0], 1.0);
+  std::cout << "  [lens] " << GetParam() << " deband: mean distance from the smooth ramp " << before << " -> " << after
+            << "; edge kept\n";
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, LensEffectVsReference, ::testing::ValuesIn(backendNames()), backendParamName);

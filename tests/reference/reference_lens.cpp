@@ -101,4 +101,68 @@ PixelsD cas(const PixelsD& in, double sharpness) {
   return out;
 }
 
+namespace {
+double unit(uint32_t h) { return double(h >> 8) / 16777216.0; }
+}  // namespace
+
+PixelsD deband(const PixelsD& in, const DebandParams& p, std::vector<bool>* ambiguous, double margin) {
+  PixelsD out = in;
+  if (ambiguous) ambiguous->assign(in.rgba.size(), false);
+  for (uint32_t y = 0; y < in.height; ++y)
+    for (uint32_t x = 0; x < in.width; ++x) {
+      const uint32_t base = hash32(x ^ hash32(y ^ hash32(p.seed)));
+      const double qx = x + 0.5, qy = y + 0.5;
+      double col[3] = {in.at(x, y)[0], in.at(x, y)[1], in.at(x, y)[2]};
+      for (int i = 1; i <= p.iterations; ++i) {
+        const uint32_t hi = hash32(uint32_t(i) ^ base);
+        const double r = p.range * i / p.iterations;
+        const double ox = r * (2 * unit(hash32(0u ^ hi)) - 1), oy = r * (2 * unit(hash32(1u ^ hi)) - 1);
+        const double limit = p.threshold / i;
+        for (int k = 0; k < 3; ++k) {
+          const double avg = (sampleClamped(in, qx + ox, qy + oy, k) + sampleClamped(in, qx - ox, qy - oy, k) +
+                              sampleClamped(in, qx - oy, qy + ox, k) + sampleClamped(in, qx + oy, qy - ox, k)) /
+                             4;
+          const double diff = std::fabs(col[k] - avg);
+          if (ambiguous && std::fabs(diff - limit) <= margin) (*ambiguous)[(size_t(y) * in.width + x) * 4 + k] = true;
+          if (diff < limit) col[k] = avg;
+        }
+      }
+      const uint32_t h0 = hash32(base);
+      const double n = unit(hash32(2u ^ h0)) + unit(hash32(3u ^ h0)) - 1;
+      for (int k = 0; k < 3; ++k) out.at(x, y)[k] = col[k] + p.dither * n;
+    }
+  return out;
+}
+
+double radialInverse(double rho, double k1, double k2, int steps) {
+  double s = rho;
+  for (int i = 0; i < steps; ++i) {
+    const double s2 = s * s;
+    const double f = s * (1 + k1 * s2 + k2 * s2 * s2) - rho;
+    const double df = 1 + 3 * k1 * s2 + 5 * k2 * s2 * s2;
+    if (!(df > 0)) break;
+    s -= f / df;
+  }
+  return std::max(s, 0.0);
+}
+
+PixelsD lensDistortion(const PixelsD& in, const LensDistortionParams& p) {
+  PixelsD out = in;
+  const double cx = in.width / 2.0, cy = in.height / 2.0, n = std::sqrt(cx * cx + cy * cy);
+  for (uint32_t y = 0; y < in.height; ++y)
+    for (uint32_t x = 0; x < in.width; ++x) {
+      const double ux = (x + 0.5 - cx) / n, uy = (y + 0.5 - cy) / n, r2 = ux * ux + uy * uy;
+      double scale;
+      if (!p.invert) {
+        scale = 1 + p.k1 * r2 + p.k2 * r2 * r2;
+      } else {
+        const double rho = std::sqrt(r2);
+        scale = rho > 0 ? radialInverse(rho, p.k1, p.k2) / rho : 1.0;
+      }
+      const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+      for (int k = 0; k < 4; ++k) out.at(x, y)[k] = sampleClamped(in, x + 0.5 + dx * (scale - 1), y + 0.5 + dy * (scale - 1), k);
+    }
+  return out;
+}
+
 }  // namespace postfx::reference

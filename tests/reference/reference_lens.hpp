@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "postfx/image.hpp"
 
@@ -35,6 +36,27 @@ PixelsD filmGrain(const PixelsD& in, const FilmGrainParams& p);
 uint32_t hash32(uint32_t x);
 
 PixelsD cas(const PixelsD& in, double sharpness);
+
+struct DebandParams {
+  double threshold = 0.004;
+  double range = 16.0;
+  int iterations = 1;
+  double dither = 0.002;
+  uint32_t seed = 0;
+};
+// `ambiguous` (optional, one per value): set where a threshold decision was
+// within `margin` of the threshold, so fp32 may have decided otherwise.
+PixelsD deband(const PixelsD& in, const DebandParams& p, std::vector<bool>* ambiguous = nullptr,
+               double margin = 0.0);
+
+struct LensDistortionParams {
+  double k1 = 0.1, k2 = 0.0;
+  bool invert = false;
+};
+PixelsD lensDistortion(const PixelsD& in, const LensDistortionParams& p);
+// The shader's inverse of the radial map (6 guarded Newton steps), and the
+// same run to convergence (100 steps) for checking it.
+double radialInverse(double rho, double k1, double k2, int steps = 6);
 
 // Bilinear at `x, y` in texels (centres at k + 0.5), clamped to the texel
 // centres (pfx_sample_clamped), channel `k`.
