@@ -24,8 +24,10 @@
 // printed. lens_distortion adds the fp32 Newton steps of its inverse.
 // deband's hard threshold: values whose reference decision lies within 1e-4
 // of the threshold are not compared (counted, printed, at most 1 %).
-// GL vs Vulkan: 8-bit bit-identical, float formats within 1 fp16 ulp (the
-// rule of cross_backend_test.cpp); the number of differing pixels is printed.
+// GL vs Vulkan: bit-identical in every format. cross_backend_test.cpp allows
+// 1 fp16 ulp in float formats for the sampler's linear filtering; these
+// effects never use it (every sample is Load()ed and weighted in the shader),
+// so nothing excuses a difference. The differing pixels are printed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -203,20 +205,64 @@ Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, 
   return m;
 }
 
+// One chain applied to many inputs (formats and sizes vary): building a
+// chain compiles its pipelines, which would otherwise dominate these tests.
+class ReusedChain {
+ public:
+  ReusedChain(Device& device, const std::vector<EffectStep>& steps, const ChainOptions& options = {})
+      : device_(device), chain_(device, testRegistry(), options) {
+    for (const auto& step : steps)
+      if (auto h = chain_.insert(step.name, step.params); !h) ADD_FAILURE() << step.name << ": " << h.error().describe();
+  }
+  // The output of one frame at `time` seconds; empty (and a failure) on error.
+  Image run(const Image& in, double time = 0.0) {
+    auto tex = device_.createTexture({in.width, in.height, in.format});
+    if (!tex) {
+      ADD_FAILURE() << tex.error().describe();
+      return {};
+    }
+    Image out;
+    if (auto up = device_.upload(*tex, in.bytes); !up) {
+      ADD_FAILURE() << up.error().describe();
+    } else if (auto result = chain_.apply({*tex, time, 0.0}); !result) {
+      ADD_FAILURE() << "apply: " << result.error().describe();
+    } else if (auto desc = device_.describe(*result); !desc) {
+      ADD_FAILURE() << desc.error().describe();
+    } else {
+      out = Image(desc->width, desc->height, desc->format);
+      if (auto down = device_.download(*result, out.bytes); !down) {
+        ADD_FAILURE() << down.error().describe();
+        out = {};
+      }
+    }
+    device_.destroyTexture(*tex);
+    return out;
+  }
+
+ private:
+  Device& device_;
+  Chain chain_;
+};
+
 class LensEffectVsReference : public BackendTest {};
 
 TEST_P(LensEffectVsReference, EveryCaseEveryFormatMatchesTheReference) {
-  for (const LensCase& c : lensCases())
+  ReusedChain copy(device(), {{"copy", {}}}, [] {
+    ChainOptions o;
+    o.outputFormat = Format::RGBA32F;
+    return o;
+  }());
+  for (const LensCase& c : lensCases()) {
+    ReusedChain chain(device(), c.steps);
     for (Format format : kFormats) {
       Measured worst;
       std::string worstInput;
       size_t skipped = 0, values = 0;
       for (const auto& input : lensInputs(format)) {
         const Image in = encode(input.pixels, format);
-        const Image gpu = runChain(device(), testRegistry(), in, c.steps);
+        const Image gpu = chain.run(in);
         ASSERT_FALSE(gpu.bytes.empty()) << c.id;
-        const PixelsD view =
-            isSrgb(format) ? decode(runChain(device(), testRegistry(), in, {{"copy", {}}}, Format::RGBA32F)) : decode(in);
+        const PixelsD view = isSrgb(format) ? decode(copy.run(in)) : decode(in);
         const std::vector<bool> skip = c.ambiguous ? c.ambiguous(view) : std::vector<bool>();
         const Measured m = checkAgainst(gpu, c.reference(view), c.slack,
                                         GetParam() + " " + c.id + " " + std::string(toString(format)) + " " + input.id,
@@ -236,6 +282,7 @@ TEST_P(LensEffectVsReference, EveryCaseEveryFormatMatchesTheReference) {
                                 : std::string())
                 << "\n";
     }
+  }
 }
 
 // strength / amount 0: culled by the plan, and (cull off) the shader itself
@@ -248,14 +295,15 @@ TEST_P(LensEffectVsReference, OffParametersAreTheIdentity) {
                                         {"deband", {{"threshold", 0.0}, {"dither", 0.0}, {"iterations", 3}}},
                                         {"lens_distortion", {{"k1", 0.0}, {"k2", 0.0}}},
                                         {"lens_distortion", {{"k1", 0.0}, {"k2", 0.0}, {"invert", true}}}};
-  for (const EffectStep& step : offs)
+  for (const EffectStep& step : offs) {
+    ChainOptions noCull;
+    noCull.cull = false;
+    ReusedChain culled(device(), {step}), computed(device(), {step}, noCull);
     for (Format format : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F})
       for (const auto& input : lensInputs(format)) {
         const Image in = encode(input.pixels, format);
         for (bool cull : {true, false}) {
-          ChainOptions options;
-          options.cull = cull;
-          const Image out = runChainWith(device(), testRegistry(), in, {step}, options);
+          const Image out = (cull ? culled : computed).run(in);
           const Difference d = compare(out, in);
           EXPECT_EQ(d.differingPixels, 0u) << step.name << " cull " << cull << " " << toString(format) << " "
                                            << input.id << ": " << describe(d);
@@ -263,6 +311,7 @@ TEST_P(LensEffectVsReference, OffParametersAreTheIdentity) {
         if (std::string(input.id) == "noise" && format == Format::RGBA16F)
           std::cout << "  [lens] " << GetParam() << " " << step.name << " off: identical (culled and computed)\n";
       }
+  }
 }
 
 // One frame of film grain at `time` seconds.
@@ -386,6 +435,22 @@ TEST_P(LensEffectVsReference, DebandSmoothsBandsAndKeepsEdges) {
             << "; edge kept\n";
 }
 
+// What `postfx list` shows: the six are built in, in the catalogue's order
+// after the others, with their parameters (registered per backend only
+// because ctest runs this binary's tests by backend name; it uses no device).
+TEST_P(LensEffectVsReference, CatalogueListsThemWithTheirParameters) {
+  const Registry registry = Registry::withBuiltins();
+  const auto list = registry.available();
+  const std::vector<std::pair<std::string, size_t>> expected = {
+      {"vignette", 5}, {"chromatic_aberration", 1}, {"film_grain", 4}, {"cas", 1}, {"deband", 5}, {"lens_distortion", 3}};
+  ASSERT_GE(list.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const auto& entry = list[list.size() - expected.size() + i];
+    EXPECT_EQ(entry.name, expected[i].first);
+    EXPECT_EQ(entry.params.size(), expected[i].second) << entry.name;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, LensEffectVsReference, ::testing::ValuesIn(backendNames()), backendParamName);
 
 TEST(LensEffectsCrossBackend, GlMatchesVulkan) {
@@ -394,24 +459,25 @@ TEST(LensEffectsCrossBackend, GlMatchesVulkan) {
   for (const std::string gl : {"glspirv", "glglsl"}) {
     TestBackend& other = sharedBackend(gl);
     DebugMessageGuard glGuard(other);
-    for (const LensCase& c : lensCases())
+    for (const LensCase& c : lensCases()) {
+      ReusedChain onVulkan(vk.device(), c.steps), onGl(other.device(), c.steps);
       for (Format format : kFormats) {
         size_t differing = 0;
         double maxUlp = 0, maxAbs = 0;
         for (const auto& input : lensInputs(format)) {
           const Image in = encode(input.pixels, format);
-          const Image a = runChain(vk.device(), testRegistry(), in, c.steps);
-          const Image b = runChain(other.device(), testRegistry(), in, c.steps);
+          const Image a = onVulkan.run(in);
+          const Image b = onGl.run(in);
           const Difference d = compare(b, a);
           differing += d.differingPixels;
           maxUlp = std::max(maxUlp, d.maxUlpHalf), maxAbs = std::max(maxAbs, d.maxAbs);
           EXPECT_EQ(d.nonFinite, 0u) << gl << " " << c.id << " " << input.id;
-          if (!isFloat(format)) EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id << " " << input.id << ": " << describe(d);
-          else EXPECT_LE(d.maxUlpHalf, 1.0) << gl << " " << c.id << " " << input.id << ": " << describe(d);
+          EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id << " " << input.id << ": " << describe(d);
         }
         std::cout << "  [cross] " << gl << " " << c.id << " " << toString(format) << ": differing pixels " << differing
                   << ", max abs " << maxAbs << ", max fp16 ulp " << maxUlp << " (vs vulkan)\n";
       }
+    }
   }
 }
 
