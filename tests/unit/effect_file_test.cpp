@@ -152,7 +152,7 @@ TEST(Registry, FindsEffectFilesOnTheSearchPath) {
 TEST(Registry, TheDocumentedExampleLoads) {
   Registry registry = Registry::withBuiltins();
   registry.addSearchPath(kEffectsDir);
-  auto def = registry.load("vignette");
+  auto def = registry.load("soft_vignette");
   ASSERT_TRUE(def.ok()) << def.error().describe();
   EXPECT_EQ((*def)->desc.params.size(), 2u);
 }

@@ -252,7 +252,7 @@ TEST(ShaderCacheFile, DecodesWhatItEncodes) {
 
 TEST(ShaderCacheResult, IsWhatCompileShaderGives) {
   const std::string dir = POSTFX_TEST_EFFECTS_DIR;
-  for (const std::string name : {"copy", "vignette", "sampled_copy", "uv_probe"}) {
+  for (const std::string name : {"copy", "soft_vignette", "sampled_copy", "uv_probe"}) {
     Registry r(kNoVertexShader, kNoVertexShader);
     auto def = r.load(dir + "/" + name + ".pfx");
     ASSERT_TRUE(def.ok()) << def.error().describe();
