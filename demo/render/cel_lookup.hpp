@@ -1,4 +1,4 @@
-// The scene shader's cel-shading step function (EFFECTS.md-style cel
+// The scene shader's cel-shading step function (catalogue §7-style cel
 // shading in the renderer, beside the post-process `cartoon`): a 1D lookup
 // the diffuse term N.L is read through, nearest, at texel centres, so N.L = 0
 // and N.L = 1 read the first and the last entry.

@@ -1,4 +1,4 @@
-// Auto-exposure (EFFECTS.md §8): linear light in and out; put it before
+// Auto-exposure (catalogue §8): linear light in and out; put it before
 // `tonemap`. Everything is in stops (base 2): the exposure EV multiplies the
 // image by 2^EV, and the "log-average" is the mean of log2(max(L, eps)).
 //   log_luma  (64x64, rgba32f): texel (i, j) covers input columns

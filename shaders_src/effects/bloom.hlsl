@@ -1,4 +1,4 @@
-// Bloom (EFFECTS.md §5, thesis 2.5), HDR linear light in and out. Passes (the
+// Bloom (catalogue §5, thesis 2.5), HDR linear light in and out. Passes (the
 // .pfx): bright (1/2) -> down2 (1/4) -> down3 (1/8) [-> down4 (1/16) -> down5
 // (1/32) -> down6 (1/64), as deep as `levels`; the deeper downs are skipped by
 // skip_when and forward their input] -> horizontal, vertical (gaussian_blur.hlsl's

@@ -1,4 +1,4 @@
-// Canny edge detector (EFFECTS.md §3.2, thesis 2.3), complete; passes in
+// Canny edge detector (catalogue §3.2, thesis 2.3), complete; passes in
 // canny.pfx:
 //   horizontal, vertical  gaussian_blur.hlsl's pre-blur (σ = 0: both skipped)
 //   gradient   (Gx, Gy, m, 1), rgba32f: postfx/sobel.hlsli on the blurred

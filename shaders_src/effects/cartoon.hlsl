@@ -1,4 +1,4 @@
-// Cartoon / cel shading as a post-process (EFFECTS.md §7): no lighting data,
+// Cartoon / cel shading as a post-process (catalogue §7): no lighting data,
 // so it quantises the image's luma and draws outlines.
 // cel:   Y = Rec. 709 luminance (linear), Y' = its sRGB encoding (bands are
 //        even to the eye), q = steps[min(floor(Y'·W), W − 1)] (the

@@ -1,4 +1,4 @@
-// Depth of field (EFFECTS.md §8), scene-referred: scene:depth .r = linear
+// Depth of field (catalogue §8), scene-referred: scene:depth .r = linear
 // view depth z (docs/architecture.md; 0, negative or non-finite = background).
 // coc:       c = saturate((|z − focus| − range/2) / transition), 1 for the
 //            background (it is far). c = 0 is sharp, 1 fully blurred.

@@ -1,4 +1,4 @@
-// Colour-difference edge filter (EFFECTS.md §3.2; the DirectX SDK sample the
+// Colour-difference edge filter (catalogue §3.2; the DirectX SDK sample the
 // thesis cites). Per pixel p with colour c (RGB as read: linear light, sRGB
 // inputs decoded by the hardware) and its four neighbours n (left, right, up,
 // down, coordinates clamped to the image: clamp-to-edge):

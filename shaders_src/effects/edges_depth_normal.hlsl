@@ -1,4 +1,4 @@
-// Depth + normal edges (Hertzmann 1999; EFFECTS.md §3). Scene buffers (the
+// Depth + normal edges (Hertzmann 1999; catalogue §3). Scene buffers (the
 // conventions of docs/architecture.md): scene:depth .r = linear view depth z
 // (> 0, world units; 0, negative, NaN or ±Inf = background, e.g. sky);
 // scene:normals .xyz = unit normal (any space, the same for all pixels).

@@ -1,4 +1,4 @@
-// Separable Gaussian blur (EFFECTS.md §3.1): `horizontal` then `vertical`,
+// Separable Gaussian blur (catalogue §3.1): `horizontal` then `vertical`,
 // each out(p) = w0·in(p) + Σ_j w_j·(in(p + o_j·axis) + in(p - o_j·axis)),
 // clamp-to-edge, all four channels (alpha too). The taps (weight, offset) come
 // from the generated table t1 (layout: "gaussian_taps" in generators.hpp);

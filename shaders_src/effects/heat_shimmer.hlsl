@@ -1,4 +1,4 @@
-// Heat shimmer (EFFECTS.md §6). With p the pixel centre, t = pfx_time and
+// Heat shimmer (catalogue §6). With p the pixel centre, t = pfx_time and
 // m the mask (input alpha, saturated, or 1; entry scene_mask: scene:masks .r,
 // saturated; the pass `main` is then skipped and scene_mask reads the input):
 //   o = amount · m · (sin(f·p.y + s·t), cos(0.7·f·p.x + 1.3·s·t))

@@ -1,4 +1,4 @@
-// Monochrome (EFFECTS.md §1). Per pixel: Y = weights · rgb, then the two-tone
+// Monochrome (catalogue §1). Per pixel: Y = weights · rgb, then the two-tone
 // mix tint_dark + (tint_light - tint_dark) * Y; alpha passes through.
 // A per-pixel effect: `monochrome_pixel` is what a fused pass calls; the rest
 // is hidden from fusion by PFX_FUSED (docs/effect-files.md).

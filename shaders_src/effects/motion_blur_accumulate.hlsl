@@ -1,4 +1,4 @@
-// Accumulation motion blur (EFFECTS.md §4a). A ring of the last three input
+// Accumulation motion blur (catalogue §4a). A ring of the last three input
 // frames, built from copies the chain keeps one frame (previous:<pass>):
 // frame1 = this frame's input, frame2 = last frame's frame1, frame3 = last
 // frame's frame2; so combine reads the inputs of t-1, t-2, t-3 as

@@ -1,4 +1,4 @@
-// Recursive motion blur (EFFECTS.md §4b). Per channel, with c the current
+// Recursive motion blur (catalogue §4b). Per channel, with c the current
 // frame and h what `history` wrote last frame (rgba32f, so no 8-bit rounding
 // can hold a ghost up):
 //   h' = c + a·(h − c), then h' = c where |h' − c| <= snap.

@@ -1,4 +1,4 @@
-// Velocity motion blur (EFFECTS.md §4c; GPU Gems 3 ch. 27).
+// Velocity motion blur (catalogue §4c; GPU Gems 3 ch. 27).
 //
 // Velocity v, in pixels from the previous frame to this one (x right, y down):
 // - source buffer: scene:velocity .xy (object and camera motion, written by

@@ -1,4 +1,4 @@
-// Sepia (EFFECTS.md §2), both methods, per pixel; alpha passes through.
+// Sepia (catalogue §2), both methods, per pixel; alpha passes through.
 // yiq: Y = rec601 · rgb', I := i, Q := q, back to RGB, negatives clamped to 0.
 // lut: the same Y read through the generated tone texture (width W) at the
 //      texel-centre coordinate (Y * (W - 1) + 0.5) / W, so Y = 0 and Y = 1 hit

@@ -1,4 +1,4 @@
-// Sobel operator (EFFECTS.md §3.2): Gx, Gy from postfx/sobel.hlsli (Rec. 709
+// Sobel operator (catalogue §3.2): Gx, Gy from postfx/sobel.hlsli (Rec. 709
 // luminance of the colour as read, linear light; sRGB inputs are decoded by
 // the hardware; [-1 0 1] ⊗ [1 2 1]ᵀ and its transpose, y down, not
 // normalised: a 0→1 step gives |G| = 4; the same code as canny's gradient).

@@ -1,4 +1,4 @@
-// Tone mapping (EFFECTS.md §8): linear light in, linear light out (the chain's
+// Tone mapping (catalogue §8): linear light in, linear light out (the chain's
 // output target does any sRGB encode). Per pixel, per channel c:
 //   1. sanitise: NaN -> 0;
 //   2. expose:   x = clamp(c * 2^exposure, 0, 1e9): negatives and -Inf -> 0,

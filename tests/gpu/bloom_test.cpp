@@ -1,4 +1,4 @@
-// The `bloom` built-in (EFFECTS.md §5) on every backend, against the double
+// The `bloom` built-in (catalogue §5) on every backend, against the double
 // reference (tests/reference/reference_bloom.hpp), plus its hard cases, for
 // every depth (`levels` 3..6: the blur at 1/8 .. 1/64) and every bright-pass
 // variant (`bright_pass`: soft_knee, tonemap, alpha_mask).
@@ -548,7 +548,7 @@ INSTANTIATE_TEST_SUITE_P(Backends, BloomTest, ::testing::ValuesIn(backendNames()
 // GL (both shader paths) against Vulkan, RGBA16F and RGBA32F: the default,
 // the deepest level and the other two bright-pass variants. Bound: 1 fp16 ulp
 // (docs/testing.md's GL-vs-Vulkan float bound, reserved for linear filtering,
-// where the drivers' sampler paths may round differently — TOOLCHAIN.md);
+// where the drivers' sampler paths may round differently — docs/platform-notes.md);
 // and 0 differing pixels in both formats (measured since combine samples at
 // SV_Position; resample_cross_backend_test.cpp says why).
 TEST(CrossBackendBloom, GlMatchesVulkanPhoto) {

@@ -28,7 +28,7 @@
 // Measured here (llvmpipe, mean / max in 8-bit LSB): σ 8: f2 0.10/2.1,
 // f4 0.34/5.5, f8 1.1/15; σ 4: 0.17/4.6, 0.62/12, 1.7/26; σ 2: 0.36/12,
 // 1.0/33, 2.6/60; σ 1: 0.72/33, 2.1/69, 5.0/120. The bounds encode
-// EFFECTS.md's rule of thumb (fine for large σ, wrong on fine detail for
+// the catalogue's rule of thumb (docs/catalogue.md §3.1) (fine for large σ, wrong on fine detail for
 // small σ) with margin:
 //   σ = 8, factor 2: mean error ≤ 1 LSB;
 //   σ = 1, factor 8: mean error ≥ 3 LSB (the box-down alone averages 8×8

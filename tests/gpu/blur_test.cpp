@@ -1,5 +1,5 @@
 // gaussian_blur on every backend against the double-precision reference
-// (reference_blur.cpp), the hard cases of EFFECTS.md §3.1, and GL vs Vulkan.
+// (reference_blur.cpp), the hard cases of catalogue §3.1, and GL vs Vulkan.
 // Prints the error measured for every case.
 //
 // Tolerances:

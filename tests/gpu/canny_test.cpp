@@ -1,5 +1,5 @@
 // canny on every backend against the double-precision reference
-// (reference_canny.cpp), the hard cases of EFFECTS.md §3.2, the hysteresis
+// (reference_canny.cpp), the hard cases of catalogue §3.2, the hysteresis
 // run counts, and GL (both shader paths) vs Vulkan.
 //
 // Tolerance. The output is binary, so the comparison is per pixel: equal, or

@@ -1,6 +1,6 @@
 // edges_color_difference and sobel on every backend against the
 // double-precision references (reference_edges.cpp), the hard cases of
-// EFFECTS.md §3.2, and GL (both shader paths) vs Vulkan. Prints the error
+// catalogue §3.2, and GL (both shader paths) vs Vulkan. Prints the error
 // measured for every case.
 //
 // Tolerances. The GPU computes in fp32 from the values it reads; the bounds

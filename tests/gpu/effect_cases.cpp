@@ -34,7 +34,7 @@ const std::vector<EffectCase>& effectCases() {
     // intermediate stands between them (plan_test checks fused vs apart).
     c.push_back({"sepia_then_monochrome", {{"sepia", {}}, {"monochrome", {}}},
                  [](const PixelsD& in) { return monochrome(sepia(in, {}), {}); }});
-    // Tone mapping (EFFECTS.md §8); the non-finite and extreme cases are in tonemap_test.cpp.
+    // Tone mapping (catalogue §8); the non-finite and extreme cases are in tonemap_test.cpp.
     c.push_back({"tonemap_aces", {{"tonemap", {}}}, [](const PixelsD& in) { return tonemap(in, {}); }});
     c.push_back({"tonemap_reinhard", {{"tonemap", {{"curve", std::string("reinhard")}}}},
                  [](const PixelsD& in) { TonemapParams p; p.curve = "reinhard"; return tonemap(in, p); }});

@@ -7,7 +7,7 @@
 //   evaluates in fp32 and rounds the same value, so only values within fp32
 //   noise of a rounding boundary may land on the neighbouring code.
 // - RGBA16F: 2 fp16 ulps at the reference's magnitude: llvmpipe rounds fp16
-//   writes toward zero (1 ulp, TOOLCHAIN.md), plus fp32 arithmetic (pow in the
+//   writes toward zero (1 ulp, docs/platform-notes.md), plus fp32 arithmetic (pow in the
 //   sRGB curves, lerp weights quantised to 8 sub-texel bits in the LUT).
 //   Chains: the reference stores its intermediate in fp16 as the chain does;
 //   1 more ulp per intermediate for the rounding-mode difference.

@@ -1,4 +1,4 @@
-// The three motion blurs (EFFECTS.md §4) on every backend against the
+// The three motion blurs (catalogue §4) on every backend against the
 // double-precision references (reference_motion_blur.cpp), over sequences of
 // frames, and their hard cases: the feedback ghost reaches exactly 0 on
 // black within its bound (the thesis's 8-bit trap shown to stall by the
@@ -12,7 +12,7 @@
 // accumulation ring's rgba16f copies add ≤ 2^-12 relative, 0.06 LSB);
 // RGBA16F 2 fp16 ulps (llvmpipe writes fp16 toward zero, plus the fp32 sum);
 // velocity blur RGBA8 2 LSB: each bilinear fetch's weights are quantised to
-// the sampler's 8 sub-texel bits (TOOLCHAIN.md), ≤ 1/512 of the local
+// the sampler's 8 sub-texel bits (docs/platform-notes.md), ≤ 1/512 of the local
 // contrast per fetch, on top of the write's rounding.
 #include <gtest/gtest.h>
 

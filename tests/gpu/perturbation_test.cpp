@@ -1,4 +1,4 @@
-// Texture perturbation (EFFECTS.md §6) on every backend against the double
+// Texture perturbation (catalogue §6) on every backend against the double
 // references (reference_perturbation.cpp): heat shimmer (alpha, none, scene
 // masks), fire (region, scene emitters), clouds (sky, everywhere), plasma
 // glass; at 97x61 and 1x1, several times. Identities promised exactly: zero

@@ -1,4 +1,4 @@
-// CPU reference of the `auto_exposure` built-in (EFFECTS.md §8), in double
+// CPU reference of the `auto_exposure` built-in (catalogue §8), in double
 // precision, written from the definition (shaders_src/effects/auto_exposure.hlsl
 // states the same): everything in stops (base 2).
 //   logAverage: the input is partitioned into kAutoExposureBlocks² blocks, block

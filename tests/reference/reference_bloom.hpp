@@ -1,4 +1,4 @@
-// CPU reference of the `bloom` built-in (EFFECTS.md §5), double precision,
+// CPU reference of the `bloom` built-in (catalogue §5), double precision,
 // written from the definition (bloom.hlsl's header), not from the shader:
 //   sanitise (NaN -> 0, negatives -> 0, above 65504 and +Inf -> 65504);
 //   bright: half size (ceil), exact block partition, bright-pass b = c * w on

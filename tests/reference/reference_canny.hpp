@@ -1,4 +1,4 @@
-// CPU reference of the Canny edge detector (EFFECTS.md §3.2), double
+// CPU reference of the Canny edge detector (catalogue §3.2), double
 // precision, written from the specification in shaders_src/effects/canny.hlsl's
 // header (not from the shader code): Gaussian pre-blur (reference
 // gaussianBlur), Sobel gradients of Rec. 709 luminance (reference

@@ -1,4 +1,4 @@
-// CPU references of the edge filters (EFFECTS.md §3.2), double precision,
+// CPU references of the edge filters (catalogue §3.2), double precision,
 // clamp-to-edge borders, on the colour as read (linear light). Written
 // independently of the shaders; the tests compare against these.
 #pragma once

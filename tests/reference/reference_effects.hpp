@@ -26,7 +26,7 @@ struct SepiaParams {
 };
 PixelsD sepia(const PixelsD& in, const SepiaParams& p);
 
-// Gaussian blur (EFFECTS.md §3.1): separable discrete convolution with
+// Gaussian blur (catalogue §3.1): separable discrete convolution with
 // clamp-to-edge, all four channels, in double. Weights g1(i) = exp(-i²/2σ²) /
 // (√(2π)σ) for |i| <= ceil(k·σ) (k = 3 or 4), divided by their sum so the
 // truncated kernel sums to 1; σ < 1e-3 is the identity. The GPU's linear

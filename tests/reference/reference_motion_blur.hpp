@@ -1,4 +1,4 @@
-// CPU references of the three motion blurs (EFFECTS.md §4), double precision,
+// CPU references of the three motion blurs (catalogue §4), double precision,
 // from the specifications in the shaders' headers: over a sequence of
 // frames for the two temporal ones, per frame with a velocity field for the
 // third.

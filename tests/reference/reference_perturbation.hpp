@@ -1,4 +1,4 @@
-// CPU references of the texture-perturbation effects (EFFECTS.md §6),
+// CPU references of the texture-perturbation effects (catalogue §6),
 // double precision, from the shaders' headers. The generated maps are the
 // library's generators (generators.hpp) with the settings of the effects'
 // .pfx files, rounded to fp32 as the rgba32f resources hold them.

@@ -1,4 +1,4 @@
-// CPU reference of the `tonemap` built-in (EFFECTS.md §8), in double precision,
+// CPU reference of the `tonemap` built-in (catalogue §8), in double precision,
 // written from the definitions, not from the shader. Input and output are
 // shader-view linear light.
 //

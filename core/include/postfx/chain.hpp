@@ -66,7 +66,7 @@ struct FrameInputs {
 };
 
 struct ChainOptions {
-  // Format of targets between effects (EFFECTS.md: 8-bit intermediates band
+  // Format of targets between effects (docs/catalogue.md: 8-bit intermediates band
   // linear values in the darks). rgba16f by default.
   Format intermediateFormat = Format::RGBA16F;
   // Format of the chain's output; default: the input's format.

@@ -1,5 +1,5 @@
 // Scalar colour conversions shared by CPU code (image conversion, references).
-// The shaders implement the same formulas in shaders_src/common/color.hlsli.
+// The shaders implement the same formulas in shaders_src/include/postfx/color.hlsli.
 #pragma once
 
 #include <cstdint>

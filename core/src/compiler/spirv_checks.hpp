@@ -16,7 +16,7 @@ Status legalizeSpirv(std::vector<uint32_t>& words, const std::string& path);
 Status optimizeSpirv(std::vector<uint32_t>& words, const std::string& path);
 
 // Rejects modules that compile and validate but that a postfx backend would
-// run wrongly or not at all (TOOLCHAIN.md lists the silent GL traps):
+// run wrongly or not at all (docs/platform-notes.md lists the silent GL traps):
 // push constants, separate images/samplers, storage resources, descriptor sets
 // other than 0, bindings off the convention, fragment I/O the full-screen
 // vertex shader cannot feed.

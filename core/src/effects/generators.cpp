@@ -135,7 +135,7 @@ const Generator kGenerators[] = {
 }  // namespace
 
 void sepiaToneEntry(double y, double i, double q, double rgb[3]) {
-  // Inverse YIQ (EFFECTS.md §2a), I and Q replaced by the parameters.
+  // Inverse YIQ (catalogue §2a), I and Q replaced by the parameters.
   rgb[0] = std::clamp(y + 0.956 * i + 0.620 * q, 0.0, 1.0);
   rgb[1] = std::clamp(y - 0.272 * i - 0.647 * q, 0.0, 1.0);
   rgb[2] = std::clamp(y - 1.108 * i + 1.705 * q, 0.0, 1.0);

@@ -1,4 +1,4 @@
-// The Sobel operator shared by `sobel` and `canny` (EFFECTS.md §3.2), on
+// The Sobel operator shared by `sobel` and `canny` (catalogue §3.2), on
 // Y = Rec. 709 relative luminance of the colour as read (linear light), row 0
 // on top (y down), clamp-to-edge (Load at clamped coordinates):
 //   Gx = [Y(x+1,y-1) + 2 Y(x+1,y) + Y(x+1,y+1)] - [Y(x-1,y-1) + 2 Y(x-1,y) + Y(x-1,y+1)]
