@@ -15,6 +15,15 @@ option(POSTFX_BUILD_VULKAN "Build the Vulkan backend" ON)
 option(POSTFX_BUILD_TESTS "Build the tests" ${POSTFX_TOP_LEVEL})
 option(POSTFX_BUILD_TOOLS "Build the postfx command-line tool and demo" ${POSTFX_TOP_LEVEL})
 option(POSTFX_BUILD_BENCHMARKS "Build the benchmarks" OFF)
+# libFuzzer targets under fuzz/ (clang only; tools/fuzz.sh configures a build
+# folder of its own with them). Adds the fuzzing sanitizers to every target of
+# that build; a normal build is unchanged.
+option(POSTFX_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+if(POSTFX_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
@@ -35,6 +44,9 @@ endif()
 if(POSTFX_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(POSTFX_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(POSTFX_BUILD_BENCHMARKS)
   enable_testing()  # bench/ adds a smoke-mode ctest entry (label "bench")

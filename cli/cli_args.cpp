@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "postfx/format.hpp"
+
 namespace postfx::cli {
 
 const char* usage() {
@@ -49,6 +51,8 @@ Result<Args> parseArgs(int argc, char** argv) {
     } else if (arg == "--format") {
       auto v = value("--format");
       if (!v) return v.error();
+      if (!parseFormat(*v))
+        return makeError(ErrorCode::InvalidArgument, "--format '" + *v + "': expected rgba8, rgba8_srgb, rgba16f or rgba32f");
       a.outputFormat = *v;
     } else if (arg == "--no-fuse") {
       a.fuse = false;
@@ -65,6 +69,8 @@ Result<Args> parseArgs(int argc, char** argv) {
     } else if (arg == "--input-format") {
       auto v = value("--input-format");
       if (!v) return v.error();
+      if (!parseFormat(*v))
+        return makeError(ErrorCode::InvalidArgument, "--input-format '" + *v + "': expected rgba8, rgba8_srgb, rgba16f or rgba32f");
       a.inputFormat = *v;
     } else if (arg.rfind("--", 0) == 0) {
       return makeError(ErrorCode::InvalidArgument, "unknown option '" + arg + "'");

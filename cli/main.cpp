@@ -66,6 +66,14 @@ int apply(const cli::Args& args, Registry& registry) {
   }
   if (std::filesystem::path(args.output).extension() != ".png")
     return fail(makeError(ErrorCode::WrongExtension, "'" + args.output + "': output images are written as .png"));
+  // OUT must not be IN under any spelling (a symlink, "./", another path to
+  // the same file): the output would replace the only copy of the input.
+  std::error_code ec;
+  if (std::filesystem::exists(args.output, ec) && std::filesystem::equivalent(args.input, args.output, ec)) {
+    std::cerr << "postfx: OUT '" << args.output << "' is the input file '" << args.input
+              << "'; refusing to overwrite the input\n";
+    return 2;
+  }
   auto image = support::loadImage(args.input);
   if (!image) return fail(image.error());
   auto headless = cli::createHeadless(args.backend);

@@ -18,6 +18,19 @@ target_compile_definitions(postfx_unit_tests PRIVATE
 postfx_warnings(postfx_unit_tests)
 gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
 
+# --- Image files and command-line parsing a user touches: no GPU --------------
+# Also replays every committed fuzz regression input (fuzz/regressions/) through
+# the entry point its fuzzer drives.
+add_executable(postfx_support_tests unit/image_io_test.cpp unit/fuzz_regressions_test.cpp
+               ${PROJECT_SOURCE_DIR}/cli/cli_args.cpp
+               ${PROJECT_SOURCE_DIR}/fuzz/entry_image.cpp ${PROJECT_SOURCE_DIR}/fuzz/entry_cli_args.cpp)
+target_link_libraries(postfx_support_tests PRIVATE postfx::support PkgConfig::STB GTest::gtest_main)
+target_include_directories(postfx_support_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cli)
+target_compile_definitions(postfx_support_tests PRIVATE
+  POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions")
+postfx_warnings(postfx_support_tests)
+gtest_discover_tests(postfx_support_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
+
 # --- Demo scene side (animation, deformation, cameras, frame builder): no GPU ---
 if(TARGET postfx_demo_scene)
   add_executable(postfx_demo_anim_tests

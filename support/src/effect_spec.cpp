@@ -17,7 +17,11 @@ Result<EffectSpec> parseEffectSpec(const std::string& text) {
     const size_t eq = kv.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == kv.size())
       return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': expected key=value, got '" + kv + "'");
-    spec.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    const std::string key = kv.substr(0, eq);
+    const bool repeated = std::any_of(spec.params.begin(), spec.params.end(), [&](const auto& p) { return p.first == key; });
+    if (repeated)
+      return makeError(ErrorCode::InvalidArgument, "--effect '" + text + "': parameter '" + key + "' is given twice");
+    spec.params.emplace_back(key, kv.substr(eq + 1));
   }
   return spec;
 }
@@ -40,26 +44,6 @@ Result<std::vector<EffectSpec>> loadChainPreset(const std::string& path) {
     specs.push_back(std::move(*spec));
   }
   return specs;
-}
-
-Status insertEffectSpecs(Chain& chain, Registry& registry, const std::vector<EffectSpec>& specs) {
-  for (const EffectSpec& e : specs) {
-    auto def = registry.load(e.name);
-    if (!def) return def.error();
-    ParamOverrides overrides;
-    for (const auto& [key, text] : e.params) {
-      const auto& params = (*def)->desc.params;
-      auto it = std::find_if(params.begin(), params.end(), [&](const ParamDesc& p) { return p.name == key; });
-      if (it == params.end())
-        return makeError(ErrorCode::UnknownParameter, "effect '" + e.name + "' has no parameter '" + key + "'");
-      auto v = parseParamText(*it, text);
-      if (!v) return v.error();
-      overrides.emplace_back(key, *v);
-    }
-    auto h = chain.insert(e.name, overrides);
-    if (!h) return h.error();
-  }
-  return okStatus();
 }
 
 }  // namespace postfx::support

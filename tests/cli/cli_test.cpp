@@ -5,8 +5,11 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <random>
 
+#include "postfx/color.hpp"
 #include "postfx/support/image_io.hpp"
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_effects.hpp"
@@ -152,6 +155,119 @@ TEST(CliErrors, BadFilesAndEffectsGetOneLineAndExit1) {
   expectOneLineError(run("apply --effect sepia " + png + " " + dir + "/o.jpg"), 1, ".png");
   const std::string broken = std::string(POSTFX_TEST_EFFECTS_DIR) + "/broken.pfx";
   expectOneLineError(run("apply --effect " + broken + " " + png + " " + dir + "/o.png"), 1, "broken.hlsl:7:24");
+}
+
+
+// --- Bad inputs a user hands the tool: each was a silent wrong success --------
+// (exit 0 with garbage, a truncated file or a destroyed input). The table this
+// prints (also written to cli_work/bad_inputs.md) is docs/testing.md's.
+
+std::vector<uint8_t> fileBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void writeBytes(const fs::path& p, const std::vector<uint8_t>& b) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc).write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+}
+
+struct BadInput {
+  std::string what;     // the case, in the table
+  std::string args;     // postfx command line (shell)
+  int exitCode;
+  std::string needle;   // must appear in the first line
+};
+
+TEST_F(CliTest, BadInputsAreRefusedWithOneLine) {
+  const std::string d = dir_.string();
+  // A Radiance file as stb writes it, then damaged two ways.
+  const fs::path hdr = dir_ / "good.hdr";
+  ASSERT_TRUE(support::saveHdr(hdr.string(), encode(support::hdrRamp(64, 32, 4.0), Format::RGBA32F)).ok());
+  std::vector<uint8_t> bytes = fileBytes(hdr);
+  const size_t header = std::string(bytes.begin(), bytes.begin() + 200).find("+X 64\n") + 6;
+  std::vector<uint8_t> random = bytes;
+  std::mt19937 rng(7);
+  for (size_t i = header; i < random.size(); ++i) random[i] = uint8_t(rng());
+  writeBytes(dir_ / "random.hdr", random);
+  writeBytes(dir_ / "truncated.hdr", std::vector<uint8_t>(bytes.begin(), bytes.begin() + long(header + (bytes.size() - header) * 3 / 4)));
+  // A JPEG named .png (the JPEG signature, then an APP0 segment).
+  writeBytes(dir_ / "photo.png", {0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10, 'J', 'F', 'I', 'F', 0, 1, 1, 0, 0, 1, 0, 1, 0, 0});
+  fs::remove(dir_ / "link_to_in.png");
+  fs::create_symlink(input_, dir_ / "link_to_in.png");
+  fs::remove(dir_ / "full.png");
+  fs::create_symlink("/dev/full", dir_ / "full.png");
+
+  const std::vector<BadInput> cases = {
+      {"OUT is IN", "apply --effect sepia " + input_ + " " + input_, 2, "is the input file"},
+      {"OUT is IN, spelled differently", "apply --effect sepia " + input_ + " " + d + "/../" + dir_.filename().string() + "/./in.png", 2, "is the input file"},
+      {"OUT is a symlink to IN", "apply --effect sepia " + input_ + " " + d + "/link_to_in.png", 2, "is the input file"},
+      {"parameter given twice", "apply --effect sepia:method=yiq:method=lut " + input_ + " " + d + "/o.png", 2, "'method' is given twice"},
+      {"--format bogus", "apply --format bogus " + input_ + " " + d + "/o.png", 2, "--format 'bogus'"},
+      {"--input-format bogus", "plan --input-format bogus", 2, "--input-format 'bogus'"},
+      {".hdr with a valid header and random data", "apply --effect monochrome " + d + "/random.hdr " + d + "/o.png", 1, "row 0 (byte"},
+      {"truncated .hdr", "apply --effect monochrome " + d + "/truncated.hdr " + d + "/o.png", 1, "(truncated)"},
+      {"JPEG named .png", "apply --effect sepia " + d + "/photo.png " + d + "/o.png", 1, "the content is a JPEG"},
+      {"OUT on a full disk (/dev/full)", "apply --effect sepia " + input_ + " " + d + "/full.png", 1, "No space left on device"},
+  };
+  std::string table = "| Case | Exit | Message |\n|---|---|---|\n";
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.what);
+    const std::vector<uint8_t> before = fileBytes(input_);
+    const CliRun r = run(c.args);
+    expectOneLineError(r, c.exitCode, c.needle);
+    EXPECT_EQ(fileBytes(input_), before) << "the input was changed";
+    std::string first = r.output.substr(0, r.output.find('\n'));
+    for (const std::string& path : {d + "/../" + dir_.filename().string(), d})  // shorter paths in the table
+      for (size_t at; (at = first.find(path)) != std::string::npos;) first.replace(at, path.size(), "DIR");
+    table += "| " + c.what + " | " + std::to_string(r.exitCode) + " | `" + first + "` |\n";
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "o.png")) << "a refused run wrote an output";
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  std::ofstream(fs::path(POSTFX_CLI_WORK_DIR) / "bad_inputs.md") << table;
+  std::cout << table;
+}
+
+// A write that fails half-way (here: the file-size limit, with SIGXFSZ
+// ignored so write() returns EFBIG) leaves the previous OUT as it was and no
+// temporary file behind.
+TEST_F(CliTest, FailedWriteLeavesThePreviousOutputIntact) {
+  const fs::path out = dir_ / "kept.png";
+  const std::vector<uint8_t> previous = {'p', 'r', 'e', 'v'};
+  writeBytes(out, previous);
+  // popen runs /bin/sh: limit only the postfx process (1 KiB blocks: 4 KiB, the PNG is larger).
+  const std::string cmd = "(trap '' XFSZ; ulimit -f 4; " + std::string(POSTFX_CLI) + " apply --effect sepia " + input_ +
+                          " " + out.string() + ") 2>&1";
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(cmd.c_str(), "r"), pclose);
+  std::string text;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), int(buffer.size()), pipe.get())) text += buffer.data();
+  const int status = pclose(pipe.release());
+  std::cout << "  " << text;
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1) << text;
+  EXPECT_NE(text.find("File too large"), std::string::npos) << text;
+  EXPECT_EQ(fileBytes(out), previous) << "the previous output was replaced by a partial one";
+  for (const auto& e : fs::directory_iterator(dir_))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << "temporary left: " << e.path();
+}
+
+// A 16-bit PNG keeps its precision through the chain: grey code 0x40FF is
+// 64.74/255; read at 8 bits (v >> 8) it came out as 64, read at 16 bits and
+// carried as RGBA32F through monochrome (weights sum to 1: grey stays grey)
+// it is written as the nearest 8-bit code, 65.
+TEST_F(CliTest, SixteenBitPngKeepsItsPrecisionThroughTheChain) {
+  const uint16_t code = 0x40FF;
+  PixelsD px{8, 8, std::vector<double>(256)};
+  for (size_t i = 0; i < px.rgba.size(); ++i) px.rgba[i] = i % 4 == 3 ? 1.0 : srgbToLinear(code / 65535.0);
+  const fs::path in = dir_ / "deep.png", out = dir_ / "deep_out.png";
+  ASSERT_TRUE(support::savePng16(in.string(), encode(px, Format::RGBA32F)).ok());
+  const CliRun r = run("apply --effect monochrome " + in.string() + " " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  auto img = support::loadImage(out.string());
+  ASSERT_TRUE(img.ok()) << img.error().describe();
+  std::cout << "  16-bit 0x40FF grey → output code " << int(img->bytes[0]) << " (8-bit truncation gave 64)\n";
+  EXPECT_EQ(img->bytes[0], 65);
+  EXPECT_EQ(img->bytes[1], 65);
 }
 
 }  // namespace

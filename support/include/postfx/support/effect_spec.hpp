@@ -18,7 +18,8 @@ struct EffectSpec {
   std::vector<std::pair<std::string, std::string>> params;  // raw "key=value" pairs
 };
 
-// Errors (InvalidArgument) quote the text and name what is wrong.
+// Errors (InvalidArgument) quote the text and name what is wrong; a key given
+// twice is an error (never "the last one wins").
 Result<EffectSpec> parseEffectSpec(const std::string& text);
 
 // A chain preset file: one effect spec a line, in application order; blank
