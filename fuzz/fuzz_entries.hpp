@@ -19,9 +19,9 @@ void cliArgsEntry(const uint8_t* data, size_t size);
 
 namespace postfx::fuzz {
 
-// demo::loadGltf on the bytes written to ./fuzz_input.glb (when they start
-// with the "glTF" magic) or ./fuzz_input.gltf, in the current folder (where a
-// .gltf seed's external buffer files lie).
+// demo::loadGltf on the bytes written to fuzz_input.glb (when they start
+// with the "glTF" magic) or fuzz_input.gltf, in $POSTFX_FUZZ_GLTF_DIR or else
+// the current folder (where a .gltf seed's external buffer files lie).
 void gltfEntry(const uint8_t* data, size_t size);
 
 }  // namespace postfx::fuzz

@@ -209,9 +209,12 @@ if(TARGET postfx_demo_scene)
   add_executable(postfx_demo_scene_tests
     demo/gltf_loader_test.cpp
     demo/gltf_loader_errors_test.cpp
-    demo/gltf_samples_test.cpp)
+    demo/gltf_samples_test.cpp
+    demo/gltf_fuzz_regressions_test.cpp
+    ${PROJECT_SOURCE_DIR}/fuzz/entry_gltf.cpp)
   target_link_libraries(postfx_demo_scene_tests PRIVATE postfx_demo_scene GTest::gtest_main)
   target_compile_definitions(postfx_demo_scene_tests PRIVATE
+    POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions"
     POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
   postfx_warnings(postfx_demo_scene_tests)
   gtest_discover_tests(postfx_demo_scene_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")

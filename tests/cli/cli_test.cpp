@@ -192,6 +192,7 @@ TEST_F(CliTest, BadInputsAreRefusedWithOneLine) {
   writeBytes(dir_ / "truncated.hdr", std::vector<uint8_t>(bytes.begin(), bytes.begin() + long(header + (bytes.size() - header) * 3 / 4)));
   // A JPEG named .png (the JPEG signature, then an APP0 segment).
   writeBytes(dir_ / "photo.png", {0xFF, 0xD8, 0xFF, 0xE0, 0x00, 0x10, 'J', 'F', 'I', 'F', 0, 1, 1, 0, 0, 1, 0, 1, 0, 0});
+  fs::remove(dir_ / "o.png");  // the work folder outlives runs
   fs::remove(dir_ / "link_to_in.png");
   fs::create_symlink(input_, dir_ / "link_to_in.png");
   fs::remove(dir_ / "full.png");
