@@ -263,7 +263,9 @@ glm::mat4 composeTrs(const glm::vec3& t, const glm::quat& r, const glm::vec3& s)
   return m;
 }
 
-void evaluatePose(const Scene& scene, double t, Pose& pose, AnimationClock clock) {
+// Rest values, then every animation's channels at local(anim), then world matrices.
+template <typename LocalTime>
+void evaluateAt(const Scene& scene, Pose& pose, const LocalTime& local) {
   const size_t count = scene.nodes.size();
   for (size_t i = 0; i < count; ++i) {
     const Node& node = scene.nodes[i];
@@ -276,7 +278,7 @@ void evaluatePose(const Scene& scene, double t, Pose& pose, AnimationClock clock
     for (size_t k = 0; k < w.size(); ++k) w[k] = k < rest.size() ? rest[k] : 0.0f;
   }
   for (const Animation& anim : scene.animations) {
-    const double lt = localTime(anim, t, clock);
+    const double lt = local(anim);
     for (const AnimationChannel& ch : anim.channels) {
       const AnimationSampler& s = anim.samplers[static_cast<size_t>(ch.sampler)];
       const size_t n = static_cast<size_t>(ch.node);
@@ -300,5 +302,15 @@ void evaluatePose(const Scene& scene, double t, Pose& pose, AnimationClock clock
     pose.world[i] = node.parent >= 0 ? pose.world[static_cast<size_t>(node.parent)] * pose.local[i] : pose.local[i];
   }
 }
+
+void evaluatePose(const Scene& scene, double t, Pose& pose, AnimationClock clock) {
+  evaluateAt(scene, pose, [&](const Animation& anim) { return localTime(anim, t, clock); });
+}
+
+void evaluatePreviousPose(const Scene& scene, double now, double dt, Pose& pose, AnimationClock clock) {
+  if (clock != AnimationClock::Loop) return evaluatePose(scene, now - dt, pose, clock);
+  evaluateAt(scene, pose, [&](const Animation& anim) { return std::max(localTime(anim, now, clock) - dt, 0.0); });
+}
+
 
 }  // namespace postfx::demo

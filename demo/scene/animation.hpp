@@ -78,6 +78,15 @@ Pose makePose(const Scene& scene);
 // scene): rest values, then every animation's channels, then world matrices.
 void evaluatePose(const Scene& scene, double t, Pose& pose, AnimationClock clock = AnimationClock::Loop);
 
+// The pose one frame before `now` (at now - dt) for velocity: like
+// evaluatePose(now - dt), except that a looping animation is never wrapped
+// across its loop point: its local time is max(local(now) - dt, 0). A loop's
+// restart is a jump, not motion: the first frame after it sees the motion
+// from the loop's start, never a teleport from the loop's end (which would
+// smear the whole frame in a velocity blur).
+void evaluatePreviousPose(const Scene& scene, double now, double dt, Pose& pose,
+                          AnimationClock clock = AnimationClock::Loop);
+
 // One sampler at time t (the animation's own clock) into out
 // (sampler.components floats). Exposed for tests.
 void sampleAnimation(const AnimationSampler& sampler, double t, bool isRotation, std::span<float> out);

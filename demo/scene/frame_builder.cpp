@@ -169,7 +169,7 @@ void FrameBuilder::writeDynamic(const Instance& inst, FrameDesc& out) {
 }
 
 CameraPose FrameBuilder::cameraAt(double t, const Pose& scenePose, double sceneT, Pose& scratch,
-                                  const FrameOptions& options) {
+                                  const FrameOptions& options, double backDt) {
   const float aspect = options.aspect;
   if (cameraNode_ < 0) {
     CameraPose c = framing_;
@@ -178,7 +178,8 @@ CameraPose FrameBuilder::cameraAt(double t, const Pose& scenePose, double sceneT
   }
   const Pose* pose = &scenePose;
   if (t != sceneT) {  // the camera runs on another clock (stillCamera without stillScene, or the reverse)
-    evaluatePose(*scene_, t, scratch, options.clock);
+    if (backDt > 0.0) evaluatePreviousPose(*scene_, t + backDt, backDt, scratch, options.clock);
+    else evaluatePose(*scene_, t, scratch, options.clock);
     pose = &scratch;
   }
   return cameraForNode(*scene_, cameraNode_, *pose, aspect);
@@ -188,7 +189,8 @@ void FrameBuilder::frame(double time, double dt, const FrameOptions& options, Fr
   const double sceneNow = options.stillScene ? 0.0 : time, scenePrev = options.stillScene ? 0.0 : time - dt;
   const double cameraNowT = options.stillCamera ? 0.0 : time, cameraPrevT = options.stillCamera ? 0.0 : time - dt;
   evaluatePose(*scene_, sceneNow, now_, options.clock);
-  evaluatePose(*scene_, scenePrev, prev_, options.clock);
+  if (options.stillScene) evaluatePose(*scene_, scenePrev, prev_, options.clock);
+  else evaluatePreviousPose(*scene_, sceneNow, dt, prev_, options.clock);
 
   out.draws.clear();
   out.dynamicVertices.resize(render_.meshes.size());
@@ -206,7 +208,8 @@ void FrameBuilder::frame(double time, double dt, const FrameOptions& options, Fr
   }
 
   const CameraPose cam = cameraAt(cameraNowT, now_, sceneNow, cameraNow_, options);
-  const CameraPose prevCam = cameraAt(cameraPrevT, prev_, scenePrev, cameraPrev_, options);
+  const CameraPose prevCam =
+      cameraAt(cameraPrevT, prev_, scenePrev, cameraPrev_, options, options.stillCamera ? 0.0 : dt);
   out.view = cam.view;
   out.proj = cam.proj;
   out.znear = cam.znear;

@@ -81,7 +81,10 @@ class FrameBuilder {
   void writeDynamic(const Instance& inst, FrameDesc& out);
   // The camera at time t: the scene pose's when t is the scene's time, else
   // one evaluated into scratch.
-  CameraPose cameraAt(double t, const Pose& scenePose, double sceneT, Pose& scratch, const FrameOptions& options);
+  // backDt > 0: t is a previous frame's time (t + backDt - backDt), evaluated
+  // without wrapping a loop (evaluatePreviousPose).
+  CameraPose cameraAt(double t, const Pose& scenePose, double sceneT, Pose& scratch, const FrameOptions& options,
+                      double backDt = 0.0);
 
   const Scene* scene_ = nullptr;
   RenderScene render_;

@@ -42,6 +42,24 @@ TEST(DemoAnimation, LinearTranslationLerps) {
   expectVec(posed(s, 0.5).world[0][3], {1.0f, 0.5f, -0.5f}, 1e-6f);
 }
 
+// The previous frame's pose never wraps a loop: at the loop point and just
+// after it, the previous pose is the loop's start (no teleport from its end);
+// inside the loop it is the pose at now - dt. (Without this, frame 0 of a
+// looping scene smeared the whole frame in a velocity blur.)
+TEST(DemoAnimation, PreviousPoseNeverWrapsTheLoop) {
+  Scene s;
+  const int n = addNode(s, -1);
+  addChannel(s, n, AnimPath::Translation, Interpolation::Linear, {0.0f, 2.0f}, {0, 0, 0, 4, 0, 0}, 3);
+  Pose prev = makePose(s);
+  evaluatePreviousPose(s, 0.0, 0.1, prev);
+  EXPECT_FLOAT_EQ(prev.translation[0].x, 0.0f) << "loop start: no motion, not the end of the loop";
+  evaluatePreviousPose(s, 2.05, 0.1, prev);  // wrapped now = 0.05; previous clamps to the loop start
+  EXPECT_FLOAT_EQ(prev.translation[0].x, 0.0f);
+  evaluatePreviousPose(s, 1.0, 0.25, prev);
+  EXPECT_NEAR(prev.translation[0].x, 1.5f, 1e-6f);
+  EXPECT_NEAR(posed(s, 1.95).translation[0].x, 3.9f, 1e-5f) << "plain evaluation at now - dt would wrap to here";
+}
+
 TEST(DemoAnimation, StepHoldsTheKeyUntilTheNext) {
   Scene s;
   const int n = addNode(s, -1);

@@ -76,10 +76,18 @@ Rendered render(DemoBackend& backend, const Scene& scene, double time, double dt
   if (!result.ok()) return r;
   EXPECT_TRUE(backend.readOutput(*result, r.output).ok());
   EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Color, r.color).ok());
-  if (buffers.depth) EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Depth, r.depth).ok());
-  if (buffers.normals) EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Normals, r.normals).ok());
-  if (buffers.velocity) EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Velocity, r.velocity).ok());
-  if (buffers.masks) EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Masks, r.masks).ok());
+  if (buffers.depth) {
+    EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Depth, r.depth).ok());
+  }
+  if (buffers.normals) {
+    EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Normals, r.normals).ok());
+  }
+  if (buffers.velocity) {
+    EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Velocity, r.velocity).ok());
+  }
+  if (buffers.masks) {
+    EXPECT_TRUE(backend.readBuffer(demo::SceneBuffer::Masks, r.masks).ok());
+  }
   r.stats = backend.stats();
   return r;
 }
