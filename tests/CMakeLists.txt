@@ -100,7 +100,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/tonemap_test.cpp
     gpu/auto_exposure_test.cpp
     gpu/edges_test.cpp
-    gpu/host_integration_test.cpp
+    gpu/host_integration_vulkan_test.cpp
+    gpu/host_integration_gl_test.cpp
     gpu/bloom_test.cpp
     gpu/resample_cross_backend_test.cpp
     gpu/lens_effects_test.cpp
