@@ -21,6 +21,7 @@ add_library(postfx_core_base STATIC
   src/effects/effect_link.cpp
   src/effects/generators.cpp
   src/effects/noise_maps.cpp
+  src/effects/param_order.cpp
   src/effects/resource_description.cpp
   src/effects/registry.cpp
   src/effects/shader_cache.cpp

@@ -228,6 +228,8 @@ TEST_F(CliTest, BadInputsAreRefusedWithOneLine) {
       {"OUT is IN, spelled differently", "apply --effect sepia " + input_ + " " + d + "/../" + dir_.filename().string() + "/./in.png", 2, "is the input file"},
       {"OUT is a symlink to IN", "apply --effect sepia " + input_ + " " + d + "/link_to_in.png", 2, "is the input file"},
       {"parameter given twice", "apply --effect sepia:method=yiq:method=lut " + input_ + " " + d + "/o.png", 2, "'method' is given twice"},
+      {"Canny with low_threshold > high_threshold", "apply --effect canny:low_threshold=0.6:high_threshold=0.3 " + input_ + " " + d + "/o.png", 1,
+       "low_threshold (0.6) must not exceed high_threshold (0.3)"},
       {"--format bogus", "apply --format bogus " + input_ + " " + d + "/o.png", 2, "--format 'bogus'"},
       {"--input-format bogus", "plan --input-format bogus", 2, "--input-format 'bogus'"},
       {".hdr with a valid header and random data", "apply --effect monochrome " + d + "/random.hdr " + d + "/o.png", 1, "row 0 (byte"},

@@ -212,9 +212,9 @@ TEST_P(CannyTest, MatchesReferenceOnGeneratedImages) {
 }
 
 TEST_P(CannyTest, ConstantImageHasNoEdgesEvenWithZeroThresholds) {
-  for (const double low : {0.2, 0.0}) {
-    const CannyRun r = check("constant 0.6, low " + std::to_string(low), synthetic(40, 30, 0.6, [](auto, auto) { return 0.0; }),
-                             {{"low_threshold", low}, {"high_threshold", 0.0}});
+  for (const double high : {0.2, 0.0}) {
+    const CannyRun r = check("constant 0.6, high " + std::to_string(high), synthetic(40, 30, 0.6, [](auto, auto) { return 0.0; }),
+                             {{"low_threshold", 0.0}, {"high_threshold", high}});
     EXPECT_EQ(edgeCount(r.output), 0u) << "a zero gradient is never an edge";
   }
 }

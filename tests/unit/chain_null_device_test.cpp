@@ -208,6 +208,30 @@ TEST(ChainOnNullDevice, RefusedCallsLeaveTheChainAndTheDeviceAsTheyWere) {
   EXPECT_EQ(planOf(chain, k64).describe(), before.describe());
 }
 
+TEST(ChainOnNullDevice, CannyRefusesALowThresholdAboveTheHighOne) {
+  NullDevice device;
+  Chain chain(device, registry());
+  auto crossed = chain.insert("canny", {{"low_threshold", 0.6}, {"high_threshold", 0.3}});
+  ASSERT_FALSE(crossed.ok());
+  std::cout << "  refused: " << crossed.error().describe() << "\n";
+  EXPECT_EQ(crossed.error().code, ErrorCode::OutOfRange);
+  EXPECT_NE(crossed.error().message.find("low_threshold (0.6) must not exceed high_threshold (0.3)"), std::string::npos);
+  EXPECT_EQ(chain.size(), 0u);
+  EXPECT_EQ(device.liveTextures(), 0u) << "nothing of the refused insert is left";
+
+  auto canny = chain.insert("canny", {{"low_threshold", 0.3}, {"high_threshold", 0.3}});
+  ASSERT_TRUE(canny.ok()) << "equal thresholds are allowed: " << canny.error().describe();
+  auto above = chain.setParam(*canny, "low_threshold", 0.4);
+  ASSERT_FALSE(above.ok());
+  EXPECT_EQ(above.error().code, ErrorCode::OutOfRange);
+  EXPECT_EQ(std::get<double>(*chain.param(*canny, "low_threshold")), 0.3) << "the refused value left no trace";
+  EXPECT_FALSE(chain.setParam(*canny, "high_threshold", 0.2).ok());
+  EXPECT_EQ(std::get<double>(*chain.param(*canny, "high_threshold")), 0.3);
+  // Raising both works in the order that keeps low <= high.
+  EXPECT_TRUE(chain.setParam(*canny, "high_threshold", 0.9).ok());
+  EXPECT_TRUE(chain.setParam(*canny, "low_threshold", 0.8).ok());
+}
+
 TEST(NullDevice, ValidatesLikeTheBackends) {
   NullDevice device;
   EXPECT_EQ(device.createTexture({0, 4, Format::RGBA8_UNORM}).error().code, ErrorCode::InvalidArgument);

@@ -137,6 +137,30 @@ TEST(EffectFile, RepeatedPassesAreChecked) {
     { "name": "q", "shader": "a.hlsl", "inputs": ["previous:p"] } ]})");
 }
 
+TEST(EffectFile, OrderedParametersAreChecked) {
+  const std::string params = R"("parameters": { "lo": { "type": "float", "default": 0.2 },
+                                                 "hi": { "type": "float", "default": 0.5 },
+                                                 "mode": { "type": "enum", "choices": ["a", "b"], "default": "a" } },)";
+  const std::string passes = R"("passes": [ { "name": "p", "shader": "a.hlsl", "inputs": ["input"] } ])";
+  auto ok = parseEffectDescription("fx/a.pfx", R"({"name": "a", )" + params + R"( "ordered": [["lo", "hi"]], )" + passes + "}");
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+  ASSERT_EQ(ok->ordered.size(), 1u);
+  EXPECT_EQ(ok->params[ok->ordered[0].lower].name, "lo");
+  EXPECT_EQ(ok->params[ok->ordered[0].upper].name, "hi");
+  Error unknown = parseError(R"({"name": "a", )" + params + R"(
+    "ordered": [["lo", "high"]], )" + passes + "}");
+  EXPECT_EQ(unknown.where.line, 4);
+  EXPECT_NE(unknown.message.find("'high' is not a float or int parameter"), std::string::npos);
+  Error enumPair = parseError(R"({"name": "a", )" + params + R"( "ordered": [["lo", "mode"]], )" + passes + "}");
+  EXPECT_NE(enumPair.message.find("'mode'"), std::string::npos);
+  Error defaults = parseError(R"({"name": "a", )" + params + R"( "ordered": [["hi", "lo"]], )" + passes + "}");
+  EXPECT_NE(defaults.message.find("defaults break the order: hi > lo"), std::string::npos);
+  Error notPair = parseError(R"({"name": "a", )" + params + R"( "ordered": [["lo"]], )" + passes + "}");
+  EXPECT_NE(notPair.message.find("two parameter names"), std::string::npos);
+  parseError(R"({"name": "a", )" + params + R"( "ordered": [["lo", "lo"]], )" + passes + "}");
+  parseError(R"({"name": "a", )" + params + R"( "ordered": {"lo": "hi"}, )" + passes + "}");
+}
+
 TEST(Registry, FindsEffectFilesOnTheSearchPath) {
   static const uint32_t vs[1] = {0};
   Registry registry(vs, vs);

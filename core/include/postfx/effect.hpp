@@ -114,6 +114,14 @@ struct EffectDescription {
   std::vector<ResourceDesc> resources;
   std::vector<PassDescription> passes;  // the last pass writes the effect's output
   std::vector<IdentityCondition> identityWhen;  // all must hold; empty: never the identity
+  // "ordered": [["a", "b"], ...]: value(a) <= value(b) for each pair of scalar
+  // float/int parameters (e.g. canny's low_threshold <= high_threshold), held
+  // by the defaults and checked on every insert and setParam.
+  struct ParamOrder {
+    size_t lower = 0;  // indices into params
+    size_t upper = 0;
+  };
+  std::vector<ParamOrder> ordered;
   // Per-pixel effects (one pass reading only "input" at its own pixel, plus
   // resources) name the HLSL function `float4 f(float4 colour)` their shader
   // defines, guarded by `#ifndef PFX_FUSED` around everything else, so the
@@ -121,6 +129,10 @@ struct EffectDescription {
   std::string perPixelFunction;
   std::string path;                     // the effect file ("<built-in>/name.pfx" for built-ins)
 };
+
+// Checks `values` (indexed like desc.params) against desc.ordered: OutOfRange
+// naming the effect, both parameters and their values.
+Status checkParamOrder(const EffectDescription& desc, const std::vector<ParamComponents>& values);
 
 // Parses an effect file's text. Errors carry path:line:col of the offending
 // JSON value: syntax, unknown keys, wrong types, bad ranges/defaults, shader

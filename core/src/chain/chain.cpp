@@ -129,6 +129,7 @@ Result<std::unique_ptr<EffectInstance>> Chain::instantiate(std::shared_ptr<const
     if (!c) return c.error();
     inst->values[size_t(it - d.params.begin())] = *c;
   }
+  POSTFX_TRY(checkParamOrder(d, inst->values));
   // On failure the executor has released what it made: the chain is as it was.
   POSTFX_TRY(executor_->createObjects(*inst, options_.intermediateFormat));
   return inst;
@@ -154,8 +155,13 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     if (params[i].name != name) continue;
     auto c = checkParam(params[i], value);
     if (!c) return c.error();
-    const bool changed = inst->values[i] != *c;
+    const ParamComponents before = inst->values[i];
     inst->values[i] = *c;
+    if (Status order = checkParamOrder(inst->def->desc, inst->values); !order) {
+      inst->values[i] = before;  // refused without a trace
+      return order;
+    }
+    const bool changed = before != *c;
     for (auto& r : inst->objects.resources)  // regenerated before the next frame
       for (const char* p : r.generator->params)
         if (name == p) r.dirty = true;

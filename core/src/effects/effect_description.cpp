@@ -319,9 +319,34 @@ class Parser {
     return r;
   }
 
+  // "ordered": [["a", "b"], ...], pairs of scalar float/int parameters whose
+  // defaults already satisfy a <= b.
+  Status orderedPairs(const json& list, EffectDescription& e) const {
+    if (!list.is_array()) return error("/ordered", "'ordered' is an array of [lower, upper] parameter-name pairs");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string op = "/ordered/" + std::to_string(i);
+      const json& pair = list[i];
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
+        return error(op, "an ordered pair is [\"lower\", \"upper\"], two parameter names");
+      size_t index[2];
+      for (size_t k = 0; k < 2; ++k) {
+        const std::string name = pair[k].get<std::string>();
+        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == name; });
+        if (it == e.params.end() || (it->type != ParamType::Float && it->type != ParamType::Int))
+          return error(op + "/" + std::to_string(k), "'" + name + "' is not a float or int parameter of this effect");
+        index[k] = size_t(it - e.params.begin());
+      }
+      if (index[0] == index[1]) return error(op, "an ordered pair names two different parameters");
+      if (e.params[index[0]].defaultValue[0] > e.params[index[1]].defaultValue[0])
+        return error(op, "the defaults break the order: " + e.params[index[0]].name + " > " + e.params[index[1]].name);
+      e.ordered.push_back({index[0], index[1]});
+    }
+    return okStatus();
+  }
+
   Result<EffectDescription> effect(const json& root) const {
     if (!root.is_object()) return error("", "an effect file is a JSON object");
-    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel"}));
+    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel", "ordered"}));
     EffectDescription e;
     e.path = path_;
     auto name = string(root, "", "name", true);
@@ -425,6 +450,7 @@ class Parser {
       if (!c) return c.error();
       e.identityWhen = *c;
     }
+    if (root.contains("ordered")) POSTFX_TRY(orderedPairs(root["ordered"], e));
     if (root.contains("per_pixel")) {
       auto f = string(root, "", "per_pixel", true);
       if (!f) return f.error();
