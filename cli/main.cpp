@@ -20,6 +20,10 @@ int fail(const Error& e) {
 
 int list(Registry& registry) {
   for (const EffectSummary& e : registry.available()) {
+    if (!e.problem.empty()) {
+      std::cout << e.name << " [" << e.origin << "] not loadable: " << e.problem << "\n";
+      continue;
+    }
     std::cout << e.name << " — " << e.description << (e.origin == "built-in" ? "" : " [" + e.origin + "]") << "\n";
     for (const ParamDesc& p : e.params) {
       std::cout << "    " << p.name << " : " << toString(p.type) << " = "

@@ -22,6 +22,10 @@ namespace postfx {
 enum class ShaderStage : uint8_t { Vertex, Fragment };
 enum class ShaderLanguage : uint8_t { Hlsl, Glsl };
 
+// How deep #include may nest (a cycle or a self-include stops here with a
+// located CompileError instead of recursing until memory runs out).
+inline constexpr size_t kMaxIncludeDepth = 32;
+
 // Resolves #include "name" from `includer` (the path of the including file).
 // Returns the file's path and text, or nullopt when not found.
 struct IncludedFile {

@@ -134,6 +134,13 @@ struct EffectDescription {
 // naming the effect, both parameters and their values.
 Status checkParamOrder(const EffectDescription& desc, const std::vector<ParamComponents>& values);
 
+// Limits on an effect file, checked before anything is built from it: an
+// effect file is untrusted input (docs/effect-files.md).
+inline constexpr size_t kMaxEffectFileBytes = size_t(1) << 20;  // the .pfx text
+inline constexpr int kMaxEffectJsonDepth = 32;                  // nesting of [ and {
+inline constexpr size_t kMaxEffectNameLength = 64;              // effect, parameter and per_pixel names
+inline constexpr size_t kMaxShaderFileBytes = size_t(4) << 20;  // a pass's shader file
+
 // Parses an effect file's text. Errors carry path:line:col of the offending
 // JSON value: syntax, unknown keys, wrong types, bad ranges/defaults, shader
 // files with an extension other than .hlsl/.glsl, inputs naming nothing.

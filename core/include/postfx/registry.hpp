@@ -38,6 +38,10 @@ struct EffectSummary {
   std::string description;
   std::string origin;             // "built-in" or the effect file's path
   std::vector<ParamDesc> params;
+  // Empty when the file parses and loading its name gives it. Otherwise why
+  // not: its first error (located), or that a built-in of the same name
+  // shadows it. Listing parses descriptions only; it compiles nothing.
+  std::string problem;
 };
 
 class Registry {
@@ -54,7 +58,8 @@ class Registry {
   // Folders searched, in order, for "<name>.pfx" after the built-ins.
   void addSearchPath(std::filesystem::path folder);
 
-  // Built-ins first, then valid effect files on the search path.
+  // Built-ins first, then every effect file on the search path: the broken
+  // and the shadowed ones too, with their `problem` (never throws).
   std::vector<EffectSummary> available() const;
 
   // Resolves `nameOrPath` and returns the compiled, linked effect:

@@ -43,7 +43,13 @@ class Includer final : public glslang::TShader::Includer {
   Includer(IncludeResolver resolve, std::vector<std::string>& deps, std::string mainPath)
       : resolve_(std::move(resolve)), deps_(deps), mainPath_(std::move(mainPath)) {}
 
-  IncludeResult* includeLocal(const char* name, const char* includer, size_t) override {
+  IncludeResult* includeLocal(const char* name, const char* includer, size_t depth) override {
+    if (depth > kMaxIncludeDepth) {
+      // An empty header name tells glslang the include failed; its text is the message.
+      auto* held = new IncludedFile{"", "#include nested deeper than " + std::to_string(kMaxIncludeDepth) +
+                                            " files (an include cycle?)"};
+      return new IncludeResult("", held->text.data(), held->text.size(), held);
+    }
     const std::string from = (includer && *includer) ? includer : mainPath_;
     auto file = resolve_ ? resolve_(name, from) : defaultResolve(name, from);
     if (!file) return nullptr;

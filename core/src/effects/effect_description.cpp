@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -78,6 +79,9 @@ class Parser {
 
   Result<ParamDesc> param(const std::string& name, const json& v, const std::string& pointer) const {
     static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
+    if (name.size() > kMaxEffectNameLength)
+      return error(pointer, "parameter name of " + std::to_string(name.size()) + " characters (at most " +
+                                std::to_string(kMaxEffectNameLength) + ")");
     if (!std::regex_match(name, identifier))
       return error(pointer, "parameter name '" + name + "' is not an HLSL identifier");
     if (name.rfind("pfx_", 0) == 0)
@@ -352,6 +356,9 @@ class Parser {
     auto name = string(root, "", "name", true);
     if (!name) return name.error();
     static const std::regex effectName("[a-z0-9_][a-z0-9_-]*");
+    if (name->size() > kMaxEffectNameLength)
+      return error("/name", "effect name of " + std::to_string(name->size()) + " characters (at most " +
+                                std::to_string(kMaxEffectNameLength) + ")");
     if (!std::regex_match(*name, effectName))
       return error("/name", "effect name '" + *name + "' must be lower-case letters, digits, '_' or '-'");
     e.name = *name;
@@ -455,7 +462,9 @@ class Parser {
       auto f = string(root, "", "per_pixel", true);
       if (!f) return f.error();
       static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
-      if (!std::regex_match(*f, identifier)) return error("/per_pixel", "per_pixel names an HLSL function");
+      if (f->size() > kMaxEffectNameLength || !std::regex_match(*f, identifier))
+        return error("/per_pixel", "per_pixel names an HLSL function (an identifier of at most " +
+                                       std::to_string(kMaxEffectNameLength) + " characters)");
       if (e.passes.size() != 1) return error("/per_pixel", "a per-pixel effect has exactly one pass");
       for (size_t k = 0; k < e.passes[0].inputs.size(); ++k) {
         const std::string& s = e.passes[0].inputs[k].source;
@@ -474,9 +483,37 @@ class Parser {
   JsonLocations locations_;
 };
 
+// The offset of the first bracket nested deeper than kMaxEffectJsonDepth,
+// found before the JSON parser (which recurses per level) sees the text.
+std::optional<size_t> tooDeep(const std::string& text) {
+  int depth = 0;
+  bool inString = false, escaped = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxEffectJsonDepth) return i;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Result<EffectDescription> parseEffectDescription(const std::string& path, const std::string& text) {
+  if (text.size() > kMaxEffectFileBytes)
+    return makeError(ErrorCode::ParseError, "effect file of " + std::to_string(text.size()) + " bytes (at most " +
+                                                std::to_string(kMaxEffectFileBytes) + ")", {path, 0, 0});
+  if (auto at = tooDeep(text))
+    return makeError(ErrorCode::ParseError, "JSON nested deeper than " + std::to_string(kMaxEffectJsonDepth) + " levels",
+                     JsonLocations::fromOffset(path, text, *at));
   json root;
   try {
     root = json::parse(text);
@@ -486,6 +523,17 @@ Result<EffectDescription> parseEffectDescription(const std::string& path, const 
     what = pos == std::string::npos ? what : what.substr(pos);
     return makeError(ErrorCode::ParseError, "invalid JSON: " + what,
                      JsonLocations::fromOffset(path, text, e.byte == 0 ? 0 : e.byte - 1));
+  } catch (const json::exception& e) {  // e.g. out_of_range.406: a number beyond double's range
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    what = pos == std::string::npos ? what : what.substr(pos + 2);
+    // The message quotes the offending token ("number overflow parsing '1e400'"): locate it.
+    SourceLocation where{path, 0, 0};
+    const auto open = what.find('\''), close = what.rfind('\'');
+    if (open != std::string::npos && close > open)
+      if (const auto at = text.find(what.substr(open + 1, close - open - 1)); at != std::string::npos)
+        where = JsonLocations::fromOffset(path, text, at);
+    return makeError(ErrorCode::ParseError, "invalid JSON: " + what, std::move(where));
   }
   return Parser(path, text).effect(root);
 }

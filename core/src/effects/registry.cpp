@@ -16,6 +16,25 @@ Result<std::string> readText(const fs::path& path, SourceLocation from = {}) {
   return text.str();
 }
 
+// Whether `path` is a regular file. Never throws: a symlink loop, a
+// permission error or a dangling link is "not there" (std::filesystem's
+// throwing overloads would escape load() and available()).
+bool isRegularFile(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) && !ec;
+}
+
+// Refuses a file larger than `limit` before reading it (an absent file is
+// left to the read that follows, which names it).
+Status checkFileSize(const fs::path& path, uintmax_t limit, const std::string& what) {
+  std::error_code ec;
+  const uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > limit)
+    return makeError(ErrorCode::InvalidArgument, what + " '" + path.string() + "' has " + std::to_string(size) +
+                                                     " bytes (at most " + std::to_string(limit) + ")");
+  return okStatus();
+}
+
 bool looksLikePath(std::string_view s) {
   return s.find('/') != std::string_view::npos || s.find('.') != std::string_view::npos;
 }
@@ -34,16 +53,31 @@ std::vector<EffectSummary> Registry::available() const {
   for (const auto& b : builtins_) {
     const std::string path = "<built-in>/" + std::string(b.name) + kEffectFileExtension;
     auto d = parseEffectDescription(path, std::string(b.descriptionJson));
-    if (d.ok()) out.push_back({d->name, d->description, "built-in", d->params});
+    if (d.ok()) out.push_back({d->name, d->description, "built-in", d->params, {}});
   }
+  const size_t builtinCount = out.size();
   for (const auto& folder : searchPath_) {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(folder, ec)) {
-      if (entry.path().extension() != kEffectFileExtension) continue;
-      auto text = readText(entry.path());
-      if (!text) continue;
-      auto d = parseEffectDescription(entry.path().string(), *text);
-      if (d.ok()) out.push_back({d->name, d->description, entry.path().string(), d->params});
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+      const fs::path path = it->path();
+      if (path.extension() != kEffectFileExtension) continue;
+      const std::string stem = path.stem().string();
+      EffectSummary summary{stem, {}, path.string(), {}, {}};
+      if (!isRegularFile(path)) {
+        summary.problem = "not a regular file (or a link that does not resolve)";
+      } else if (auto text = readText(path); !text) {
+        summary.problem = text.error().describe();
+      } else if (auto d = parseEffectDescription(path.string(), *text); !d) {
+        summary.problem = d.error().describe();
+      } else {
+        summary.name = d->name;
+        summary.description = d->description;
+        summary.params = d->params;
+      }
+      for (size_t i = 0; i < builtinCount; ++i)
+        if (out[i].name == summary.name || out[i].name == stem)
+          summary.problem = "shadowed: loading '" + out[i].name + "' by name gives the built-in; load this file by its path";
+      out.push_back(std::move(summary));
     }
   }
   return out;
@@ -58,26 +92,33 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::load(std::string_view 
       return makeError(ErrorCode::WrongExtension, "'" + request + "' is not an effect file: expected the extension '" +
                                                       kEffectFileExtension + "', got '" +
                                                       path.extension().string() + "'");
-    if (!fs::exists(path)) return makeError(ErrorCode::FileNotFound, "effect file '" + request + "' does not exist");
+    if (!isRegularFile(path))
+      return makeError(ErrorCode::FileNotFound, "effect file '" + request + "' does not exist or is not a regular file");
     return loadFile(path);
   }
   for (const auto& b : builtins_)
     if (b.name == request) return loadBuiltin(b);
   for (const auto& folder : searchPath_) {
     const fs::path candidate = folder / (request + kEffectFileExtension);
-    if (fs::exists(candidate)) return loadFile(candidate);
+    if (isRegularFile(candidate)) return loadFile(candidate);
+    std::error_code ec;
+    if (fs::symlink_status(candidate, ec).type() != fs::file_type::not_found && !ec)
+      return makeError(ErrorCode::FileNotFound, "effect file '" + candidate.string() +
+                                                    "' is not a regular file (a directory, device, or a link that does "
+                                                    "not resolve: a loop or a missing target)");
   }
   // The thesis's check: a file of that name with another extension is refused.
   for (const auto& folder : searchPath_) {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(folder, ec))
-      if (entry.path().stem() == request)
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().stem() == request)
         return makeError(ErrorCode::WrongExtension,
-                         "found '" + entry.path().string() + "' but effect files must end in '" +
+                         "found '" + it->path().string() + "' but effect files must end in '" +
                              kEffectFileExtension + "'");
   }
   std::string names;
-  for (const auto& s : available()) names += (names.empty() ? "" : ", ") + s.name;
+  for (const auto& s : available())
+    if (s.problem.empty()) names += (names.empty() ? "" : ", ") + s.name;
   return makeError(ErrorCode::UnknownEffect, "no effect named '" + request + "' (available: " + names + ")");
 }
 
@@ -108,7 +149,9 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const Buil
 // The cached definition if every file it was built from is unchanged, else a
 // fresh one (which replaces it in the cache when it loads).
 Result<std::shared_ptr<const EffectDefinition>> Registry::loadFile(const fs::path& path) {
-  const std::string key = fs::weakly_canonical(path).string();
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(path, ec);
+  const std::string key = (ec ? path : canonical).string();
   if (auto it = cache_.find(key); it != cache_.end()) {
     bool unchanged = true;
     for (FileStamp& stamp : it->second.stamps) unchanged = unchanged && fileUnchanged(stamp);
@@ -122,6 +165,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadFile(const fs::pat
 // Reads, parses, compiles (through the shader cache) and links one effect
 // file, stamping every file read before reading it.
 Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::path& path) {
+  POSTFX_TRY(checkFileSize(path, kMaxEffectFileBytes, "effect file"));
   auto file = readStamped(path);
   if (!file) return makeError(ErrorCode::FileNotFound, "cannot read '" + path.string() + "'");
   auto desc = parseEffectDescription(path.string(), file->text);
@@ -135,6 +179,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
   std::vector<CompiledShader> shaders;
   for (const PassDescription& pass : desc->passes) {
     const fs::path shaderPath = path.parent_path() / pass.shader;
+    POSTFX_TRY(checkFileSize(shaderPath, kMaxShaderFileBytes, "pass '" + pass.name + "': shader"));
     auto source = readStamped(shaderPath);
     if (!source)
       return makeError(ErrorCode::FileNotFound,

@@ -1,0 +1,154 @@
+// Effect files written as a hostile user would: each gets one located error
+// (no crash, no hang, no exception out of the registry), and a broken file on
+// the search path is listed with its problem instead of taking `available()`
+// down or vanishing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "postfx/compiler.hpp"
+#include "postfx/effect.hpp"
+#include "postfx/registry.hpp"
+
+using namespace postfx;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCopyShader =
+    "Texture2D source : register(t0);\n"
+    "float4 main(float4 p : SV_Position) : SV_Target { return source.Load(int3(p.xy, 0)); }\n";
+
+std::string effectJson(const std::string& name, const std::string& shader) {
+  return R"({"name": ")" + name + R"(", "passes": [{"name": "p", "shader": ")" + shader + R"(", "inputs": ["input"]}]})";
+}
+
+class HostileEffectFiles : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("postfx_hostile_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    registry_.addSearchPath(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name, std::ios::binary) << text; }
+
+  // Loads `name`, expects a refusal with `code` whose text contains `needle`.
+  Error refused(const std::string& name, ErrorCode code, const std::string& needle) {
+    auto r = registry_.load(name);
+    EXPECT_FALSE(r.ok()) << name << " was accepted";
+    if (r.ok()) return {};
+    std::cout << "  " << name << ": " << r.error().describe() << "\n";
+    EXPECT_EQ(r.error().code, code) << r.error().describe();
+    EXPECT_NE(r.error().describe().find(needle), std::string::npos) << r.error().describe();
+    return r.error();
+  }
+
+  fs::path dir_;
+  Registry registry_ = Registry::withBuiltins();
+};
+
+}  // namespace
+
+TEST_F(HostileEffectFiles, ASymlinkLoopIsAFileErrorNotAnException) {
+  fs::create_symlink("loop_b.pfx", dir_ / "loop_a.pfx");
+  fs::create_symlink("loop_a.pfx", dir_ / "loop_b.pfx");
+  refused("loop_a", ErrorCode::FileNotFound, "is not a regular file");
+  refused((dir_ / "loop_a.pfx").string(), ErrorCode::FileNotFound, "not a regular file");
+  std::vector<EffectSummary> list;
+  ASSERT_NO_THROW(list = registry_.available());
+  size_t listed = 0;
+  for (const EffectSummary& e : list)
+    if (e.origin.find("loop_") != std::string::npos) {
+      ++listed;
+      EXPECT_NE(e.problem.find("not a regular file"), std::string::npos) << e.origin;
+    }
+  EXPECT_EQ(listed, 2u) << "both links are listed, with their problem";
+}
+
+TEST_F(HostileEffectFiles, NumbersBeyondDoubleRangeAreLocated) {
+  write("huge.pfx", "{\"name\": \"huge\",\n \"parameters\": {\"g\": {\"type\": \"float\", \"default\": 1e400}},\n" +
+                        effectJson("x", "x.hlsl").substr(15));
+  const Error e = refused("huge", ErrorCode::ParseError, "number overflow parsing '1e400'");
+  EXPECT_EQ(e.where.line, 2);
+  EXPECT_EQ(e.where.column, 51) << "at the number";
+}
+
+TEST_F(HostileEffectFiles, DeepNestingIsRefusedBeforeParsing) {
+  const size_t depth = 200000;  // the JSON parser would recurse this deep
+  write("deep.pfx", "{\"name\": \"deep\", \"x\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  const Error e = refused("deep", ErrorCode::ParseError, "nested deeper than 32 levels");
+  EXPECT_EQ(e.where.line, 1);
+  EXPECT_EQ(e.where.column, 23 + kMaxEffectJsonDepth - 1) << "at the first bracket past the limit";
+  // Brackets inside strings do not count.
+  auto inString = parseEffectDescription("s.pfx", R"({"name": "s", "description": ")" + std::string(100, '[') +
+                                                      R"(", "passes": [{"name": "p", "shader": "s.hlsl"}]})");
+  EXPECT_TRUE(inString.ok()) << inString.error().describe();
+}
+
+TEST_F(HostileEffectFiles, LongNamesAreRefusedByLength) {
+  write("long_effect.pfx", effectJson(std::string(100000, 'a'), "x.hlsl"));
+  refused("long_effect", ErrorCode::ParseError, "effect name of 100000 characters (at most 64)");
+  write("long_param.pfx", R"({"name": "long_param", "parameters": {")" + std::string(100000, 'p') +
+                              R"(": {"type": "float", "default": 0}}, "passes": [{"name": "p", "shader": "x.hlsl"}]})");
+  refused("long_param", ErrorCode::ParseError, "parameter name of 100000 characters (at most 64)");
+  auto at64 = parseEffectDescription("n.pfx", effectJson(std::string(kMaxEffectNameLength, 'n'), "x.hlsl"));
+  EXPECT_TRUE(at64.ok()) << "64 characters are allowed: " << at64.error().describe();
+}
+
+TEST_F(HostileEffectFiles, IncludeCyclesStopAtTheDepthLimit) {
+  write("self.pfx", effectJson("self", "self.hlsl"));
+  write("self.hlsl", "#include \"self.hlsl\"\n" + kCopyShader);
+  const Error self = refused("self", ErrorCode::CompileError, "nested deeper than 32 files");
+  EXPECT_NE(self.where.file.find("self.hlsl"), std::string::npos);
+  EXPECT_EQ(self.where.line, 1);
+  write("cycle.pfx", effectJson("cycle", "cycle.hlsl"));
+  write("cycle.hlsl", "#include \"cycle_a.hlsli\"\n" + kCopyShader);
+  write("cycle_a.hlsli", "#include \"cycle_b.hlsli\"\n");
+  write("cycle_b.hlsli", "#include \"cycle_a.hlsli\"\n");
+  refused("cycle", ErrorCode::CompileError, "an include cycle?");
+  // A legitimate chain of includes below the limit still compiles.
+  std::string chain = kCopyShader;
+  for (size_t i = 0; i < kMaxIncludeDepth - 1; ++i) {
+    write("nest_" + std::to_string(i) + ".hlsli", i + 1 < kMaxIncludeDepth - 1 ? "#include \"nest_" + std::to_string(i + 1) + ".hlsli\"\n" : "");
+  }
+  write("nested.pfx", effectJson("nested", "nested.hlsl"));
+  write("nested.hlsl", "#include \"nest_0.hlsli\"\n" + kCopyShader);
+  auto nested = registry_.load("nested");
+  EXPECT_TRUE(nested.ok()) << nested.error().describe();
+}
+
+TEST_F(HostileEffectFiles, OversizedFilesAreRefusedBeforeReading) {
+  write("fat.pfx", effectJson("fat", "fat.hlsl") + std::string(kMaxEffectFileBytes, ' '));
+  refused("fat", ErrorCode::InvalidArgument, "(at most 1048576)");
+  write("fat_shader.pfx", effectJson("fat_shader", "fat_shader.hlsl"));
+  write("fat_shader.hlsl", kCopyShader + std::string(kMaxShaderFileBytes, '\n'));
+  refused("fat_shader", ErrorCode::InvalidArgument, "pass 'p': shader");
+}
+
+TEST_F(HostileEffectFiles, BrokenAndShadowedFilesAreListedWithTheirProblem) {
+  write("good.pfx", effectJson("good", "good.hlsl"));
+  write("good.hlsl", kCopyShader);
+  write("bad.pfx", "{\"name\": \"bad\",\n \"passes\": [}");
+  write("sepia.pfx", effectJson("sepia", "good.hlsl"));  // named like a built-in
+  std::vector<EffectSummary> list;
+  ASSERT_NO_THROW(list = registry_.available());
+  bool good = false, bad = false, shadowed = false;
+  for (const EffectSummary& e : list) {
+    if (e.origin == "built-in") continue;
+    std::cout << "  listed " << e.name << " [" << e.origin << "] " << (e.problem.empty() ? "ok" : e.problem) << "\n";
+    if (e.name == "good") good = e.problem.empty();
+    if (e.name == "bad") bad = e.problem.find("bad.pfx:2:") != std::string::npos;
+    if (e.name == "sepia") shadowed = e.problem.find("shadowed") != std::string::npos;
+  }
+  EXPECT_TRUE(good);
+  EXPECT_TRUE(bad) << "the broken file is listed with its located error";
+  EXPECT_TRUE(shadowed) << "the user file named like a built-in is listed as shadowed";
+  auto unknown = registry_.load("nonexistent");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.error().message.find("bad,"), std::string::npos) << "the unknown-name list names loadable effects only";
+}
