@@ -29,6 +29,39 @@ TEST_P(DeviceTest, UploadDownloadIsBitExactForEveryFormat) {
   }
 }
 
+// A new texture reads as zero, never as whatever its memory held before (on
+// Vulkan fresh device memory can hold the process's old data): checked after
+// freeing a texture full of non-zero bytes of the same size, directly and
+// through a pass that writes no pixel.
+TEST_P(DeviceTest, NewTexturesReadAsZero) {
+  DebugMessageGuard guard(backend());
+  Device& device = backend().device();
+  for (Format f : kFormats) {
+    const TextureDesc desc{61, 37, f};
+    Image full = encode(support::noise(desc.width, desc.height, 5), f);
+    for (uint8_t& b : full.bytes) b |= 0x5A;
+    auto before = device.createTexture(desc);
+    ASSERT_TRUE(before.ok()) << before.error().describe();
+    ASSERT_TRUE(device.upload(*before, full.bytes).ok());
+    device.destroyTexture(*before);
+    auto fresh = device.createTexture(desc);
+    ASSERT_TRUE(fresh.ok()) << fresh.error().describe();
+    std::vector<uint8_t> bytes(full.bytes.size(), 0xEE);
+    const Status read = device.download(*fresh, bytes);
+    ASSERT_TRUE(read.ok()) << read.error().describe();
+    size_t nonZero = 0;
+    for (uint8_t b : bytes) nonZero += b != 0;
+    EXPECT_EQ(nonZero, 0u) << toString(f) << ": a new texture holds old bytes";
+    device.destroyTexture(*fresh);
+
+    const Image in = encode(support::photoLike(desc.width, desc.height), f);
+    const Image out = runChain(device, testRegistry(), in, {{"discard_all", {}}}, f);
+    nonZero = 0;
+    for (uint8_t b : out.bytes) nonZero += b != 0;
+    EXPECT_EQ(nonZero, 0u) << toString(f) << ": a pass that writes no pixel leaves zero";
+  }
+}
+
 TEST_P(DeviceTest, CopyPassKeepsRowZeroOnTop) {
   DebugMessageGuard guard(backend());
   for (auto [w, h] : {std::pair{64u, 48u}, {1u, 1u}, {3u, 517u}, {517u, 3u}}) {

@@ -40,6 +40,7 @@ namespace postfx::gl {
   X(IsTexture, ISTEXTURE)                                                  \
   X(TextureStorage2D, TEXTURESTORAGE2D)                                    \
   X(TextureSubImage2D, TEXTURESUBIMAGE2D)                                  \
+  X(ClearTexImage, CLEARTEXIMAGE)                                          \
   X(GetTextureImage, GETTEXTUREIMAGE)                                      \
   X(GetTextureParameteriv, GETTEXTUREPARAMETERIV)                          \
   X(GetTextureLevelParameteriv, GETTEXTURELEVELPARAMETERIV)                \

@@ -85,6 +85,9 @@ Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
                      "createTexture: glTextureStorage2D failed for " + std::to_string(desc.width) +
                          "x" + std::to_string(desc.height) + " " + std::string(toString(desc.format)));
   }
+  // Contents zero (transparent black) until uploaded or drawn, as on Vulkan:
+  // GL leaves fresh storage undefined.
+  s.gl.ClearTexImage(t.name, 0, f.format, f.type, nullptr);
   const uint32_t id = s.nextTexture++;
   s.textures.emplace(id, t);
   return TextureHandle{id};

@@ -90,6 +90,7 @@ class Device {
 
   virtual const DeviceInfo& info() const = 0;
 
+  // A new texture reads as zero (transparent black) until uploaded or drawn.
   virtual Result<TextureHandle> createTexture(const TextureDesc& desc) = 0;
   virtual void destroyTexture(TextureHandle texture) = 0;
   // The description a live handle was created with; InvalidHandle otherwise.
