@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+# --- The tolerances every test asserts (docs/testing.md's table is rendered
+# from them: postfx_tolerance_table --write, tools/tolerance_table.sh) -------
+add_library(postfx_tolerances STATIC support/tolerances.cpp)
+target_include_directories(postfx_tolerances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+postfx_warnings(postfx_tolerances)
+add_executable(postfx_tolerance_table support/tolerance_table_main.cpp)
+target_link_libraries(postfx_tolerance_table PRIVATE postfx_tolerances)
+postfx_warnings(postfx_tolerance_table)
+
 # --- Unit tests: no GPU --------------------------------------------------------
 add_executable(postfx_unit_tests
   unit/compiler_test.cpp
@@ -11,11 +20,14 @@ add_executable(postfx_unit_tests
   reference/reference_color.cpp
   unit/registry_cache_test.cpp
   unit/chain_null_device_test.cpp
+  unit/tolerance_table_test.cpp
 )
-target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
+target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(postfx_unit_tests PRIVATE
-  POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
+  POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
+  POSTFX_TESTING_DOC="${PROJECT_SOURCE_DIR}/docs/testing.md"
+  POSTFX_README="${PROJECT_SOURCE_DIR}/README.md")
 postfx_warnings(postfx_unit_tests)
 gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
 
@@ -75,7 +87,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   target_link_libraries(postfx_test_support PUBLIC postfx::core postfx::gl postfx::vulkan postfx::support
-                        GTest::gtest ${CMAKE_DL_LIBS})
+                        postfx_tolerances GTest::gtest ${CMAKE_DL_LIBS})
   postfx_warnings(postfx_test_support)
 
   add_executable(postfx_gpu_tests
@@ -104,6 +116,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/host_integration_gl_test.cpp
     gpu/bloom_test.cpp
     gpu/resample_cross_backend_test.cpp
+    gpu/motion_cross_backend_test.cpp
     gpu/lens_effects_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp

@@ -14,6 +14,7 @@
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_effects.hpp"
 #include "support/compare.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -58,7 +59,7 @@ void expectMatches(const std::string& path, const PixelsD& reference) {
   ASSERT_TRUE(out.ok()) << out.error().describe();
   const Difference d = compare(*out, encode(reference, Format::RGBA8_SRGB));
   std::cout << "  " << fs::path(path).filename().string() << " vs reference: " << describe(d) << "\n";
-  EXPECT_LE(d.maxLsb, 1.0);
+  EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << fs::path(path).filename().string() << ": " << describe(d);
 }
 
 TEST_F(CliTest, AppliesSepiaAndMonochromeOnBothBackendsWithinOneLsb) {
@@ -92,28 +93,57 @@ TEST_F(CliTest, AppliesSepiaAndMonochromeOnBothBackendsWithinOneLsb) {
   }
 }
 
+// Both orders of sepia and monochrome, each against the reference of that
+// order (fused: no intermediate to round). The two references differ by far
+// more than the bound (monochrome last is grey, sepia last is tinted), so an
+// output in the other order fails.
 TEST_F(CliTest, ChainsInTheOrderGiven) {
-  const std::string out = (dir_ / "chain.png").string();
-  CliRun r = run("apply --effect sepia --effect monochrome " + input_ + " " + out);
+  const PixelsD in = decode(source_);
+  const PixelsD sepiaThenMono = reference::monochrome(reference::sepia(in, {}), {});
+  const PixelsD monoThenSepia = reference::sepia(reference::monochrome(in, {}), {});
+  const Difference apart = compare(encode(sepiaThenMono, Format::RGBA8_SRGB), encode(monoThenSepia, Format::RGBA8_SRGB));
+  std::cout << "  the two orders' references differ by " << apart.maxLsb << " LSB\n";
+  ASSERT_GT(apart.maxLsb, 4 * tolerance::kRgba8Lsb) << "the test must tell the orders apart";
+
+  const std::string a = (dir_ / "sepia_then_mono.png").string();
+  CliRun r = run("apply --effect sepia --effect monochrome " + input_ + " " + a);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  auto img = support::loadImage(out);
-  ASSERT_TRUE(img.ok());
-  const PixelsD p = decode(*img);
-  for (size_t i = 0; i < p.rgba.size(); i += 4) {
-    ASSERT_EQ(p.rgba[i], p.rgba[i + 1]) << "monochrome last: grey output";
-  }
+  expectMatches(a, sepiaThenMono);
+
+  const std::string b = (dir_ / "mono_then_sepia.png").string();
+  r = run("apply --effect monochrome --effect sepia " + input_ + " " + b);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  expectMatches(b, monoThenSepia);
 }
 
+// A Radiance file (values up to 4) through monochrome: the written PNG is the
+// reference of monochrome on the image as the tool reads it (the RGBE-decoded
+// floats), encoded as the tool writes float results (sRGB, clamped to 1).
 TEST_F(CliTest, ReadsRadianceHdr) {
   const std::string hdr = (dir_ / "in.hdr").string();
   // Written by the test through stb's writer: a float image above 1.0.
   const Image src = encode(support::hdrRamp(64, 16, 4.0), Format::RGBA32F);
   ASSERT_TRUE(std::filesystem::exists(dir_));
   ASSERT_TRUE(support::saveHdr(hdr, src).ok());
+  auto read = support::loadImage(hdr);
+  ASSERT_TRUE(read.ok()) << read.error().describe();
+  ASSERT_TRUE(isFloat(read->format)) << "a .hdr is read as floats";
+  const PixelsD asRead = decode(*read);
+  size_t above1 = 0;
+  for (size_t i = 0; i < asRead.rgba.size(); i += 4) above1 += asRead.rgba[i] > 1.0;
+  ASSERT_GT(above1, 0u) << "the input is HDR";
+
   const std::string out = (dir_ / "hdr.png").string();
   CliRun r = run("apply --effect monochrome " + hdr + " " + out);
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_TRUE(fs::exists(out));
+  const PixelsD ref = reference::monochrome(asRead, {});
+  expectMatches(out, ref);
+  // Not a degenerate comparison: most pixels are neither black nor clipped.
+  auto written = support::loadImage(out);
+  ASSERT_TRUE(written.ok());
+  size_t midtones = 0;
+  for (size_t i = 0; i < written->bytes.size(); i += 4) midtones += written->bytes[i] > 0 && written->bytes[i] < 255;
+  EXPECT_GT(midtones, written->pixelCount() / 8) << "the ramp's grey values lie inside (0, 255)";
 }
 
 TEST(CliErrors, ListShowsEffectsAndParameters) {

@@ -4,17 +4,16 @@
 // variant (`bright_pass`: soft_knee, tonemap, alpha_mask).
 //
 // Bounds against the reference, per value, e the reference as the target
-// stores it:  |gpu - e| <= out(e) + intensity * levelMax / 128, where
-//   out(e) = 2 fp16 ulps at |e| (RGBA16F target), 2e-5 * max(1, |e|)
-//            (RGBA32F): the output rounding plus fp32 arithmetic, or 1 LSB
-//            (RGBA8: fp32 values within noise of a rounding boundary);
-//   levelMax / 128: the deepest level's error. The bright/down passes are
-//            exact partitions in fp32 (negligible); the error is the sampler's
-//            8-bit sub-texel quantisation (llvmpipe): each linear tap pair of
-//            the blur (default sampling "linear") and the final bilinear
-//            upsample read a fraction off by <= 1/512 per axis, i.e. an error
-//            <= levelMax / 512 per blur pass and <= 2 * levelMax / 512 for the
-//            2D upsample: 4/512 = 1/128 in all, whatever the depth.
+// stores it (tests/support/tolerances.hpp, the "bloom" row): the format's
+// own bound — RGBA8 1 LSB (in codes), RGBA16F 2 fp16 ulps at |e|, RGBA32F
+// rgba32fBound(e). Every intermediate (bright, the downs, both blur passes)
+// is rgba32f, and llvmpipe filters rgba32f textures at full precision (the
+// sampler's 8-bit sub-texel quantisation applies to 8-bit textures,
+// blur_test.cpp: 6.6e-7 on fp32), so the linear taps and the bilinear up add
+// only fp32 arithmetic. Measured (printed): RGBA8 1 LSB, RGBA16F 1 ulp,
+// RGBA32F 0.004 of the bound. (Hardware that quantises float filtering too
+// would need intensity × the deepest level's maximum × 4/512 on top: two
+// blur passes of 1/512 and the 2D up of 2/512.)
 // Firefly bound (Karis), every depth and variant: a single grey pixel of value
 // v >= threshold + knee on black has b <= v = L (soft_knee: b = v - threshold;
 // tonemap: b < 1; alpha_mask at alpha 1: b = v), so its half-resolution texel
@@ -27,7 +26,7 @@
 // cut by a border, > 1 only for texels within the radius of the border of a
 // level >= 3 wide), so the energy added to the image is
 //   E = intensity * 4 * b / (3L + 4) * Gx * Gy < intensity * 4/3 * Gx * Gy
-// per channel (asserted with 5% margin for the sampler's sub-texel error);
+// per channel (asserted with kBloomFireflyMargin, 5 %, for fp32 sums);
 // without the weights it would be ~intensity * v.
 #include <gtest/gtest.h>
 
@@ -43,6 +42,7 @@
 #include "reference/reference_effects.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -111,10 +111,9 @@ double expectMatchesReference(const Image& gpu, const PixelsD& view, const refer
   const PixelsD ref = reference::bloom(view, p);
   EXPECT_EQ(out.rgba.size(), ref.rgba.size()) << what;
   if (out.rgba.size() != ref.rgba.size()) return 0;
-  const PixelsD level = reference::bloomLevel(view, p);
-  double levelMax = 0;
-  for (double v : level.rgba) levelMax = std::max(levelMax, v);
-  const PixelsD expected = decode(encode(ref, gpu.format));
+  const Image expectedImage = encode(ref, gpu.format);
+  const PixelsD expected = decode(expectedImage);
+  const bool eightBit = !isFloat(gpu.format);
   double worst = 0, worstAbs = 0, worstUlp = 0;
   size_t failures = 0;
   for (size_t i = 0; i < out.rgba.size(); ++i) {
@@ -124,21 +123,21 @@ double expectMatchesReference(const Image& gpu, const PixelsD& view, const refer
       continue;
     }
     const double err = std::fabs(a - e);
-    const double outBound = gpu.format == Format::RGBA16F   ? 2.0 * halfUlp(e)
-                            : gpu.format == Format::RGBA32F ? 2e-5 * std::max(1.0, std::fabs(e))
-                                                            : 1.0 / 255.0;
-    const double bound = outBound + p.intensity * levelMax / 128.0;
-    worst = std::max(worst, err / bound);
+    // RGBA8 in codes; floats per value.
+    const double over = eightBit ? std::fabs(double(gpu.bytes[i]) - double(expectedImage.bytes[i])) / tolerance::kRgba8Lsb
+                        : gpu.format == Format::RGBA16F ? err / (tolerance::kRgba16fUlps * halfUlp(e))
+                                                        : err / tolerance::rgba32fBound(e);
+    worst = std::max(worst, over);
     worstAbs = std::max(worstAbs, err);
     worstUlp = std::max(worstUlp, err / halfUlp(e));
-    if (err > bound && failures++ < 5)
+    if (over > 1.0 && failures++ < 5)
       ADD_FAILURE() << what << ": value " << i << " (pixel " << i / 4 % gpu.width << "," << i / 4 / gpu.width
-                    << "): " << a << " vs " << e << ", bound " << bound;
+                    << "): " << a << " vs " << e << ", " << over << " of the bound";
   }
   std::cout << "  [bloom] " << what << " " << toString(gpu.format) << ": max abs " << worstAbs << ", max fp16 ulp "
             << worstUlp << ", worst/bound " << worst << " (bound: "
             << (gpu.format == Format::RGBA16F ? "2 fp16 ulps" : gpu.format == Format::RGBA32F ? "2e-5 rel" : "1 LSB")
-            << " + intensity * level max " << levelMax << " / 128 = " << p.intensity * levelMax / 128.0 << ")\n";
+            << ")\n";
   return worst;
 }
 
@@ -358,7 +357,7 @@ TEST_P(BloomTest, FireflyEnergyIsBounded) {
         const int n = int(reference::bloomLevelSize(64, levels));
         const int t = int(levelTexel(32, 64, levels));
         const double g = clampedGain(t, n, reference::gaussianWeights({p.sigma, p.quality}));
-        const double bound = p.intensity * 4.0 / 3.0 * g * g * 1.05;
+        const double bound = p.intensity * 4.0 / 3.0 * g * g * tolerance::kBloomFireflyMargin;
         std::cout << "  [bloom] firefly " << v << " " << describeParams(p) << ": added energy " << added[0] << " "
                   << added[1] << " " << added[2] << " (reference " << expected[0] << ", bound " << bound
                   << " with G = " << g << " at texel " << t << " of " << n << ")\n";
@@ -367,7 +366,7 @@ TEST_P(BloomTest, FireflyEnergyIsBounded) {
           // The same energy as the reference: the sampler's sub-texel error
           // (<= 1/128 of the level's maximum per value, header) averages out
           // over the glow; 2% plus fp32 noise.
-          EXPECT_NEAR(added[k], expected[k], 0.02 * expected[k] + 1e-7) << v << " " << describeParams(p);
+          EXPECT_NEAR(added[k], expected[k], tolerance::kBloomFireflyEnergyRelative * expected[k] + 1e-7) << v << " " << describeParams(p);
         }
       }
 }
@@ -400,7 +399,7 @@ TEST_P(BloomTest, FireflyInTheCornerOfAnOddImage) {
         }
       std::cout << "  [bloom] firefly 1e4 at " << x << "," << y << " of 97x61 " << describeParams(p) << ": added energy "
                 << added << " (reference " << expected << "; Karis bound for 2x2 blocks " << p.intensity * 4 / 3 << ")\n";
-      EXPECT_NEAR(added, expected, 0.02 * expected + 1e-7) << x << "," << y << " " << describeParams(p);
+      EXPECT_NEAR(added, expected, tolerance::kBloomFireflyEnergyRelative * expected + 1e-7) << x << "," << y << " " << describeParams(p);
       // Short blocks count their missing texels as black (bright) and 0
       // (the area-weighted downs), so the corner is bounded like the rest:
       // 4/3 · intensity times the clamp-to-edge blur's gains at the pixel's
@@ -408,7 +407,7 @@ TEST_P(BloomTest, FireflyInTheCornerOfAnOddImage) {
       const auto weights = reference::gaussianWeights({p.sigma, p.quality});
       const double gx = clampedGain(int(levelTexel(x, 97, levels)), int(reference::bloomLevelSize(97, levels)), weights);
       const double gy = clampedGain(int(levelTexel(y, 61, levels)), int(reference::bloomLevelSize(61, levels)), weights);
-      const double bound = p.intensity * 4.0 / 3.0 * gx * gy * 1.05;
+      const double bound = p.intensity * 4.0 / 3.0 * gx * gy * tolerance::kBloomFireflyMargin;
       std::cout << "    bound " << bound << " (gains " << gx << ", " << gy << ")\n";
       EXPECT_LT(added, bound) << x << "," << y << " " << describeParams(p);
     }
@@ -546,11 +545,10 @@ TEST_P(BloomTest, IntensityZeroIsCulled) {
 INSTANTIATE_TEST_SUITE_P(Backends, BloomTest, ::testing::ValuesIn(backendNames()), backendName);
 
 // GL (both shader paths) against Vulkan, RGBA16F and RGBA32F: the default,
-// the deepest level and the other two bright-pass variants. Bound: 1 fp16 ulp
-// (docs/testing.md's GL-vs-Vulkan float bound, reserved for linear filtering,
-// where the drivers' sampler paths may round differently — docs/platform-notes.md);
-// and 0 differing pixels in both formats (measured since combine samples at
-// SV_Position; resample_cross_backend_test.cpp says why).
+// the deepest level and the other two bright-pass variants. Bound: 0
+// differing pixels in both formats (docs/testing.md's GL-vs-Vulkan row;
+// measured since combine samples at SV_Position;
+// resample_cross_backend_test.cpp says why).
 TEST(CrossBackendBloom, GlMatchesVulkanPhoto) {
   TestBackend& vk = sharedBackend("vulkan");
   DebugMessageGuard vkGuard(vk);
@@ -577,9 +575,9 @@ TEST(CrossBackendBloom, GlMatchesVulkanPhoto) {
         std::cout << "  [cross] bloom " << c.id << " " << gl << " " << (mask ? "masked " : "photo ") << toString(f)
                   << ": " << describe(d) << " (vs vulkan; bound 1 fp16 ulp)\n";
         EXPECT_EQ(d.nonFinite, 0u) << c.id;
-        EXPECT_LE(d.maxUlpHalf, 1.0) << c.id;
         // Since combine samples at SV_Position (not TEXCOORD0), measured 0.
-        EXPECT_EQ(d.differingPixels, 0u) << c.id << ": the backends must be identical";
+        EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels)
+            << c.id << ": the backends must be identical";
       }
     }
 }

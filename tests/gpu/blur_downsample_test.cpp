@@ -44,6 +44,7 @@
 #include "reference/reference_resample.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -92,7 +93,7 @@ PathReference downsampledBlur(const PixelsD& in, double sigma, uint32_t f) {
         if (x + 1 < w) step = std::max(step, std::fabs(level.at(x + 1, y)[c] - level.at(x, y)[c]));
         if (y + 1 < h) step = std::max(step, std::fabs(level.at(x, y + 1)[c] - level.at(x, y)[c]));
       }
-  return {reference::bilinearUp(level, in.width, in.height), 2.0 * 3.0 * std::ldexp(1.0, -24) * std::max(w, h) * step};
+  return {reference::bilinearUp(level, in.width, in.height), tolerance::downsampleCoordinateTerm(std::max(w, h), step)};
 }
 
 // The largest error, and the largest in units of the format's bound (> 1 fails).
@@ -108,12 +109,12 @@ Worst measureAgainst(const Image& gpu, const PathReference& ref) {
     if (gpu.format == Format::RGBA8_UNORM) {
       const double lsb = std::fabs(double(gpu.bytes[i]) - double(rounded.bytes[i]));
       w.lsb = std::max(w.lsb, lsb);
-      w.overBound = std::max(w.overBound, lsb / 1.0);
+      w.overBound = std::max(w.overBound, lsb / tolerance::kRgba8Lsb);
       continue;
     }
     double bound = ref.coordinate;
-    if (gpu.format == Format::RGBA16F) bound += 2.0 * halfUlp(e), w.ulp = std::max(w.ulp, err / halfUlp(e));
-    else bound += 4e-6 * std::max(1.0, std::fabs(e));
+    if (gpu.format == Format::RGBA16F) bound += tolerance::kRgba16fUlps * halfUlp(e), w.ulp = std::max(w.ulp, err / halfUlp(e));
+    else bound += tolerance::kDownsampleRgba32fRelative * std::max(1.0, std::fabs(e));
     w.abs = std::max(w.abs, err);
     w.overBound = std::max(w.overBound, err / bound);
   }

@@ -2,19 +2,21 @@
 // (reference_blur.cpp), the hard cases of catalogue §3.1, and GL vs Vulkan.
 // Prints the error measured for every case.
 //
-// Tolerances:
-// - discrete, RGBA8: 1 LSB. The reference is rounded to nearest; the GPU sums
-//   the same (fp32-stored) weights in fp32 through an fp32 intermediate, so
-//   only values within fp32 noise of a rounding boundary change code.
-// - discrete, RGBA16F: 2 fp16 ulps at the reference's magnitude (llvmpipe
-//   rounds fp16 writes toward zero: 1 ulp, plus fp32 accumulation).
-// - linear (tap pairs): the sampler quantises each fetch's sub-texel fraction
-//   to 8 bits (Mesa; round to nearest: |Δ| <= q = 1/512), so a pair of weight
-//   W between texels a, b is off by up to W·q·|c_a - c_b|. The pair weights
-//   sum to 1 - w0 per pass (both sides together), so one pass is
-//   off by <= q·(max - min), two passes by <= 2q·range = kLinearSubtexel·range
-//   (RGBA8: 1 LSB on top of the rounding, 2 in all; float targets: absolute).
-//   Hardware that truncates the fraction would need twice that.
+// Tolerances (tests/support/tolerances.hpp, docs/testing.md's table):
+// - RGBA8: 1 LSB, discrete and linear taps. The reference is rounded to
+//   nearest; the GPU sums the same (fp32-stored) weights in fp32. With linear
+//   tap pairs the sampler quantises each fetch's sub-texel fraction to 8 bits
+//   (Mesa, round to nearest: |Δ| <= 1/512); a pair of weight W between texels
+//   a, b is off by <= W·|c_a - c_b|/512, the pair weights sum to < 1 per pass
+//   and only the first pass reads an 8-bit texture (llvmpipe filters the fp32
+//   intermediate at full precision), so the unrounded value is off by
+//   < range/512 <= 0.5 LSB: two values less than 1 LSB apart round to codes
+//   at most 1 apart.
+// - float targets: RGBA16F 2 fp16 ulps (llvmpipe rounds fp16 writes toward
+//   zero: 1 ulp, plus fp32 accumulation); RGBA32F kBlurSumsRelative ×
+//   max(1, the image's maximum) (fp32 sums of terms up to the maximum); with
+//   linear taps + kLinearTapsRangeFraction × the input's range, absolute
+//   (both passes, for inputs whose texels the sampler filters at 8 bits).
 // Measured on llvmpipe (printed, "worst ..."): discrete RGBA8 0 LSB, linear
 // RGBA8 1 LSB; RGBA16F 1 fp16 ulp (the toward-zero write) for both; the raw
 // sub-texel error, RGBA8 input to an RGBA32F target, is 1.07e-3 (0.27 LSB,
@@ -31,11 +33,12 @@
 #include "reference/reference_effects.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
 
-constexpr double kLinearSubtexel = 2.0 / 512.0;
+using tolerance::kLinearTapsRangeFraction;
 
 struct BlurCase {
   double sigma;
@@ -76,14 +79,15 @@ Difference check(TestBackend& backend, const BlurCase& c, const PixelsD& pixels,
   EXPECT_EQ(d.nonFinite, 0u) << what;
   const bool linear = c.sampling == "linear";
   if (f == Format::RGBA8_UNORM) {
-    EXPECT_LE(d.maxLsb, 1.0 + (linear ? kLinearSubtexel * range(view) * 255.0 : 0.0)) << c.id() << " " << what;
+    EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << c.id() << " " << what;
   } else {
     double mag = 0;
     for (double v : refPixels.rgba) mag = std::max(mag, std::fabs(v));
-    const double sub = linear ? kLinearSubtexel * range(view) : 0.0;
-    if (f == Format::RGBA16F && !linear) EXPECT_LE(d.maxUlpHalf, 2.0) << c.id() << " " << what;
-    else if (f == Format::RGBA16F) EXPECT_LE(d.maxAbs, sub + 2.0 * halfUlp(mag)) << c.id() << " " << what;
-    else EXPECT_LE(d.maxAbs, sub + 1e-5 * std::max(1.0, mag)) << c.id() << " " << what;  // fp32 sums
+    const double sub = linear ? kLinearTapsRangeFraction * range(view) : 0.0;
+    if (f == Format::RGBA16F && !linear) EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps) << c.id() << " " << what;
+    else if (f == Format::RGBA16F)
+      EXPECT_LE(d.maxAbs, sub + tolerance::kRgba16fUlps * halfUlp(mag)) << c.id() << " " << what;
+    else EXPECT_LE(d.maxAbs, sub + tolerance::kBlurSumsRelative * std::max(1.0, mag)) << c.id() << " " << what;
   }
   return d;
 }
@@ -121,7 +125,8 @@ TEST_P(GaussianBlur, SubtexelErrorOnRgba8Input) {
       ASSERT_FALSE(gpu.bytes.empty());
       const Difference d = compare(gpu, encode(reference::gaussianBlur(decode(img), c.ref()), Format::RGBA32F));
       worst = std::max(worst, d.maxAbs);
-      EXPECT_LE(d.maxAbs, (sampling() == "linear" ? kLinearSubtexel : 0.0) + 1e-5) << c.id() << " " << in.id;
+      EXPECT_LE(d.maxAbs, (sampling() == "linear" ? kLinearTapsRangeFraction : 0.0) + tolerance::kBlurSumsRelative)
+          << c.id() << " " << in.id;
     }
   std::cout << "  worst " << sampling() << " rgba8 -> rgba32f: " << worst << " abs (" << worst * 255 << " LSB)\n";
 }
@@ -151,7 +156,7 @@ TEST_P(GaussianBlur, WideSigmaKeepsAConstant) {
       std::cout << "  sigma 64 " << q << " " << toString(f) << " constant: " << describe(d) << "\n";
       EXPECT_EQ(d.nonFinite, 0u);
       if (f == Format::RGBA8_UNORM) EXPECT_EQ(out.bytes, in.bytes) << q;
-      else EXPECT_LE(d.maxUlpHalf, 1.0) << q;  // fp32 sum of 513 taps, fp16 write rounds toward zero
+      else EXPECT_LE(d.maxUlpHalf, tolerance::kConstantBlurRgba16fUlps) << q;
     }
 }
 
@@ -191,7 +196,7 @@ TEST_P(CrossBackendBlur, GlMatchesVulkanRgba8) {
         const Difference d = compare(b, a);
         if (d.differingPixels)
           std::cout << "  " << gl << " vs vulkan " << c.id() << " " << input.id << ": " << describe(d) << "\n";
-        EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id() << " " << input.id;
+        EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels) << gl << " " << c.id() << " " << input.id;
       }
   }
 }

@@ -31,12 +31,14 @@
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_canny.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
 
-constexpr double kMargin = 1e-4;
-constexpr double kLinearMargin = 1e-2;
+using tolerance::kCannyMargin;
+constexpr double kMargin = kCannyMargin;
+constexpr double kLinearMargin = tolerance::kCannyLinearMargin;
 
 struct CannyRun {
   Image output;
@@ -169,7 +171,7 @@ class CannyTest : public BackendTest {
               << " changing run(s) → expects " << expected << "\n";
     EXPECT_TRUE(c.outputWellFormed) << what << ": output is not a binary (0 or 1, alpha 1) map";
     EXPECT_EQ(c.unexplained, 0u) << what << ": mismatches where no decision was within " << margin;
-    EXPECT_LE(c.mismatched, std::max<size_t>(8, c.edges * 15 / 100)) << what << ": too many excused mismatches";
+    EXPECT_LE(double(c.mismatched), std::max(double(tolerance::kCannyExcusedMin), tolerance::kCannyExcusedShare * double(c.edges))) << what << ": too many excused mismatches";
     if (c.mismatched == 0) {
       EXPECT_EQ(run.report.iterations, expected) << what;
       EXPECT_EQ(run.report.converged, ref.runsNeeded < rp.maxIterations && checkEveryOf(params) > 0) << what;

@@ -20,6 +20,7 @@
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_cartoon.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -60,16 +61,16 @@ class CartoonTest : public BackendTest {
       for (int ch = 0; ch < 4; ++ch) d = std::max(d, std::abs(int(gpu.bytes[i * 4 + ch]) - int(expected.bytes[i * 4 + ch])));
       fragile += ref.fragile[i];
       if (ref.fragile[i]) {
-        fragileDiffer += d > 1;
+        fragileDiffer += d > tolerance::kRgba8Lsb;
         continue;
       }
       worst = std::max(worst, d);
-      bad += d > 1;
+      bad += d > tolerance::kRgba8Lsb;
     }
     std::cout << "  " << what << ": worst " << worst << " LSB outside " << fragile << " fragile px (" << fragileDiffer
               << " of those differ by > 1 LSB)\n";
-    EXPECT_EQ(bad, 0u) << what;
-    EXPECT_LE(fragile, ref.fragile.size() / 100) << what << ": too many excused (fragile) pixels";
+    EXPECT_EQ(bad, 0u) << what << " (pixels more than " << tolerance::kRgba8Lsb << " LSB off outside the fragile ones)";
+    EXPECT_LE(double(fragile), tolerance::kCartoonFragileShare * double(ref.fragile.size())) << what << ": too many excused (fragile) pixels";
   }
 
 };

@@ -1,12 +1,15 @@
 // GL (both shader paths) against Vulkan on the same inputs and SPIR-V.
-// 8-bit formats must be bit-identical; float formats are bounded (see
-// docs/testing.md for why): the number of differing pixels is printed.
+// Every format bit-identical (tolerance::kCrossBackendDifferingPixels, the
+// "GL vs Vulkan" row of docs/testing.md): the number of differing pixels is
+// printed. (The float formats were once allowed 1 fp16 ulp; measured 0 on
+// every case since the shaders stopped calling dot().)
 #include <gtest/gtest.h>
 
 #include <tuple>
 
 #include "gpu/effect_cases.hpp"
 #include "support/compare.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -30,8 +33,7 @@ TEST_P(CrossBackend, GlMatchesVulkan) {
       std::cout << "  [cross] " << gl << " " << c.id << " " << toString(format) << " " << input.id << ": "
                 << describe(d) << " (vs vulkan)\n";
       EXPECT_EQ(d.nonFinite, 0u);
-      if (!isFloat(format)) EXPECT_EQ(d.differingPixels, 0u) << input.id;
-      else EXPECT_LE(d.maxUlpHalf, 1.0) << input.id;
+      EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels) << input.id << ": " << describe(d);
     }
   }
 }

@@ -3,11 +3,12 @@
 // background (sky) region, full resolution and downsample 2/4, tiny and odd
 // sizes; in-focus pixels are the input exactly; σ = 0 is culled.
 //
-// Tolerances: RGBA8 1 LSB with discrete taps at full resolution (fp32, one
-// rounding); 2 LSB with linear taps or the downsample path (the sampler's
-// 8-bit sub-texel weights move each bilinear fetch by ≤ 1/512 of the local
-// contrast, blur_test measures ~0.27 LSB per pass); RGBA16F 1 fp16 ulp more
-// than the same in ulps.
+// Tolerances (tests/support/tolerances.hpp): RGBA8 1 LSB everywhere (fp32,
+// one rounding; with linear taps the sampler's 8-bit sub-texel weights move
+// each fetch by ≤ 1/512 of the local contrast, so the unrounded value stays
+// < 0.5 LSB off and the rounded code ≤ 1 away; the downsample path's taps
+// read the rgba32f down level, filtered at full precision); RGBA16F 2 fp16
+// ulps (the toward-zero write and fp32 sums). Measured: 1 LSB, 1 fp16 ulp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +19,7 @@
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/scene_run.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -59,10 +61,9 @@ TEST_P(DepthOfFieldTest, MatchesReference) {
     const char* id;
     int downsample;
     const char* sampling;
-    double lsb;
   };
-  for (const Case& k : {Case{"full res, discrete", 1, "discrete", 1}, Case{"full res, linear", 1, "linear", 2},
-                        Case{"downsample 2", 2, "linear", 2}, Case{"downsample 4", 4, "linear", 2}}) {
+  for (const Case& k : {Case{"full res, discrete", 1, "discrete"}, Case{"full res, linear", 1, "linear"},
+                        Case{"downsample 2", 2, "linear"}, Case{"downsample 4", 4, "linear"}}) {
     for (const Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
       const Image in = encode(support::photoLike(96, 64), f);
       const PixelsD depth = depthRamp(96, 64);
@@ -73,8 +74,8 @@ TEST_P(DepthOfFieldTest, MatchesReference) {
       const Difference d = compare(gpu, encode(reference::depthOfField(decode(in), depth, rp), f));
       std::cout << "  " << k.id << " " << toString(f) << ": " << describe(d) << "\n";
       EXPECT_EQ(d.nonFinite, 0u);
-      if (f == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, k.lsb) << k.id;
-      else EXPECT_LE(d.maxUlpHalf, k.lsb + 1) << k.id;
+      if (f == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << k.id;
+      else EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps) << k.id;
     }
   }
 }
@@ -82,15 +83,13 @@ TEST_P(DepthOfFieldTest, MatchesReference) {
 // The odd-size photo set (451x300, 600x400, 97x61, 3x517) with the synthetic
 // scene's depth (sky, box, roof, a floor through the focus band), every
 // downsample factor and both samplings, RGBA8 / RGBA16F / RGBA32F, per pixel.
-// Bounds: RGBA8 1 LSB, except linear taps at full resolution, where the taps
-// read the 8-bit input through the sampler's 8-bit sub-texel weights
-// (blur_test.cpp: ≤ 2/512 of the input's range over both passes, on top of the
-// rounding); at downsample 2/4 the taps read the rgba32f down level, filtered
-// at full precision, so 1 LSB holds. Float targets: the blur's bound
+// Bounds (tests/support/tolerances.hpp): RGBA8 1 LSB (see the header).
+// Float targets: linear taps at full resolution read the input through the
+// sampler (kLinearTapsRangeFraction · range, absolute); the blur's bound
 // (blur_downsample_test.cpp: fp32 sums + the up pass's coordinate term, here
-// taken as 1e-5 · range, 2.7x its measured maximum, 2.1e-5 on the HDR
-// photo of range 5.7) + 2 fp16 ulps
-// (RGBA16F) / 4e-6 · max(1, |e|) (RGBA32F).
+// taken as kDofCoordinateRangeFraction · range, 2.7x its measured maximum,
+// 2.1e-5 on the HDR photo of range 5.7) + 2 fp16 ulps (RGBA16F) /
+// kDownsampleRgba32fRelative · max(1, |e|) (RGBA32F).
 TEST_P(DepthOfFieldTest, OddPhotoSetMatchesReference) {
   for (const Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
     double worstLsb = 0, worstOver = 0;
@@ -113,17 +112,17 @@ TEST_P(DepthOfFieldTest, OddPhotoSetMatchesReference) {
           const bool subtexel = down == 1 && std::string(sampling) == "linear";
           EXPECT_EQ(d.nonFinite, 0u);
           if (f == Format::RGBA8_UNORM) {
-            const double bound = 1.0 + (subtexel ? 2.0 / 512.0 * (hi - lo) * 255.0 : 0.0);
-            EXPECT_LE(d.maxLsb, bound) << img.id << " down " << down << " " << sampling << ": " << describe(d);
+            EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << img.id << " down " << down << " " << sampling << ": " << describe(d);
             worstLsb = std::max(worstLsb, d.maxLsb);
             continue;
           }
           const PixelsD g = decode(gpu);
-          const double sub = subtexel ? 2.0 / 512.0 * (hi - lo) : 0.0;
+          const double sub = subtexel ? tolerance::kLinearTapsRangeFraction * (hi - lo) : 0.0;
           for (size_t i = 0; i < g.rgba.size(); ++i) {
             const double e = exact.rgba[i];
-            const double bound = sub + 1e-5 * (hi - lo) +
-                                 (f == Format::RGBA16F ? 2.0 * halfUlp(e) : 4e-6 * std::max(1.0, std::fabs(e)));
+            const double bound = sub + tolerance::kDofCoordinateRangeFraction * (hi - lo) +
+                                 (f == Format::RGBA16F ? tolerance::kRgba16fUlps * halfUlp(e)
+                                                       : tolerance::kDownsampleRgba32fRelative * std::max(1.0, std::fabs(e)));
             worstOver = std::max(worstOver, std::fabs(g.rgba[i] - e) / bound);
           }
           EXPECT_LE(worstOver, 1.0) << img.id << " down " << down << " " << sampling << ": " << describe(d);
@@ -152,7 +151,7 @@ TEST_P(DepthOfFieldTest, TinyAndOddSizes) {
     const Difference d = compare(gpu, encode(reference::depthOfField(decode(in), depth, {}), Format::RGBA16F));
     std::cout << "  " << w << "x" << h << ": " << describe(d) << "\n";
     EXPECT_EQ(d.nonFinite, 0u);
-    EXPECT_LE(d.maxUlpHalf, 3.0);
+    EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps);
   }
 }
 

@@ -5,10 +5,12 @@
 // edges however tilted; sky pixels are never edges and object pixels next to
 // sky always are; the plan asks for depth and normals.
 //
-// Tolerance: binary output, every pixel equal except where the reference's
-// tested quantity is within kMargin = 1e-3 of its threshold (fp32 division
-// and the rgba16f normals' quantisation, |n|² off 1 by ≤ 1e-3, move them by
-// less); GL vs Vulkan identical.
+// Tolerance (tests/support/tolerances.hpp): binary output, every pixel equal
+// except where the reference's tested quantity is within
+// kEdgesDepthNormalMargin = 1e-3 of its threshold (fp32 division and the
+// rgba16f normals' quantisation, |n|² off 1 by ≤ 1e-3, move them by less), at
+// most kEdgesDepthNormalExcusedShare of the pixels; GL vs Vulkan identical
+// (resample_cross_backend_test.cpp). Counts are asserted on the GPU's mask.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,11 +18,12 @@
 
 #include "reference/reference_edges.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
 
-constexpr double kMargin = 1e-3;
+constexpr double kMargin = tolerance::kEdgesDepthNormalMargin;
 constexpr uint32_t kW = 80, kH = 64;
 
 struct Scene {
@@ -76,23 +79,31 @@ class DepthNormalEdgesTest : public BackendTest {
     for (TextureHandle t : {c, d, n}) device().destroyTexture(t);
     return img;
   }
-  // Mask mode vs the reference; returns the edge count.
+  // Mask mode vs the reference; returns the GPU's edge count.
   size_t check(const std::string& what, const Scene& s) {
     const Image mask = run(s, {{"output", std::string("mask")}});
     const auto ref = reference::edgesDepthNormal(s.depth, decode(encode(s.normals, Format::RGBA16F)), 0.02, 0.2);
-    size_t edges = 0, mismatched = 0, unexplained = 0;
+    if (mask.bytes.size() != ref.edge.size() * 4) {
+      ADD_FAILURE() << what << ": no output";
+      return 0;
+    }
+    size_t edges = 0, gpuEdges = 0, mismatched = 0, unexplained = 0;
     for (size_t i = 0; i < ref.edge.size(); ++i) {
       const bool e = mask.bytes[i * 4] == 255;
+      EXPECT_TRUE(mask.bytes[i * 4] == 0 || e) << what << ": mask value " << int(mask.bytes[i * 4]) << " at " << i;
       edges += ref.edge[i];
+      gpuEdges += e;
       if (e != bool(ref.edge[i])) {
         ++mismatched;
         unexplained += ref.margin[i] >= kMargin;
       }
     }
-    std::cout << "  " << what << ": " << edges << " reference edge px, mismatched " << mismatched << " (unexplained "
-              << unexplained << ")\n";
+    std::cout << "  " << what << ": " << gpuEdges << " GPU edge px, " << edges << " reference, mismatched "
+              << mismatched << " (unexplained " << unexplained << ")\n";
     EXPECT_EQ(unexplained, 0u) << what;
-    return edges;
+    EXPECT_LE(double(mismatched), tolerance::kEdgesDepthNormalExcusedShare * double(ref.edge.size()))
+        << what << ": too many excused pixels";
+    return gpuEdges;
   }
 
 };

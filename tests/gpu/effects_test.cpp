@@ -1,18 +1,11 @@
 // Every effect case × backend × format against its double-precision CPU
 // reference, on generated images. Prints the error measured.
 //
-// Tolerances (see docs/testing.md):
-// - 8-bit targets: 1 LSB (sRGB: from the hardware-decoded input, see below).
-//   The reference is rounded to nearest; the GPU
-//   evaluates in fp32 and rounds the same value, so only values within fp32
-//   noise of a rounding boundary may land on the neighbouring code.
-// - RGBA16F: 2 fp16 ulps at the reference's magnitude: llvmpipe rounds fp16
-//   writes toward zero (1 ulp, docs/platform-notes.md), plus fp32 arithmetic (pow in the
-//   sRGB curves, lerp weights quantised to 8 sub-texel bits in the LUT).
-//   Chains: the reference stores its intermediate in fp16 as the chain does;
-//   1 more ulp per intermediate for the rounding-mode difference.
-// - RGBA32F: relative 2e-5 (fp32 pow/exp2 approximations, ~1e-6, and the
-//   8-bit sub-texel lerp weights of the LUT method: ≤ (1/255)/512 ≈ 8e-6).
+// Tolerances: tests/support/tolerances.hpp (the RGBA8, RGBA8_SRGB, RGBA16F and
+// RGBA32F rows of docs/testing.md's table, with their reasons). Chains: the
+// reference stores its intermediate in fp16 as the chain does; one more fp16
+// ulp per intermediate for the rounding-mode difference. RGBA32F is bounded
+// per value, relative to that value (never to the image's maximum).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,6 +15,7 @@
 #include "gpu/effect_cases.hpp"
 #include "postfx/support/image_io.hpp"
 #include "support/compare.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -29,12 +23,6 @@ namespace {
 using Param = std::tuple<std::string, size_t, Format>;
 
 class EffectVsReference : public ::testing::TestWithParam<Param> {};
-
-double maxMagnitude(const PixelsD& p) {
-  double m = 0;
-  for (double v : p.rgba) m = std::max(m, std::fabs(v));
-  return m;
-}
 
 TEST_P(EffectVsReference, MatchesWithinTolerance) {
   const auto& [backendId, caseIndex, format] = GetParam();
@@ -61,16 +49,18 @@ TEST_P(EffectVsReference, MatchesWithinTolerance) {
               << describe(d) << "\n";
     EXPECT_EQ(d.nonFinite, 0u);
     if (!isFloat(format)) {
-      EXPECT_LE(d.maxLsb, 1.0) << input.id;
+      EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << input.id;
     } else if (format == Format::RGBA16F) {
-      EXPECT_LE(d.maxUlpHalf, 2.0 + intermediates) << input.id;
+      EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps + tolerance::kUlpsPerFp16Intermediate * double(intermediates))
+          << input.id;
     } else {
       // An fp16 intermediate may round differently on the GPU (toward zero)
       // than in the reference (to nearest): one ulp at the intermediate's
-      // magnitude (bounded by twice the output's for these chains).
-      const double bound = 2e-5 * std::max(1.0, maxMagnitude(refPixels)) +
-                           intermediates * halfUlp(2.0 * maxMagnitude(refPixels));
-      EXPECT_LE(d.maxAbs, bound) << input.id;
+      // magnitude (bounded by twice the value's for these chains).
+      const double over =
+          worstOverBound(gpu, ref, [&](double e) { return tolerance::rgba32fBound(e, intermediates); });
+      std::cout << "    per-value rgba32f error: " << over << " of the bound\n";
+      EXPECT_LE(over, 1.0) << input.id;
     }
   }
 }

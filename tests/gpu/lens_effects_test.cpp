@@ -39,6 +39,7 @@
 #include "reference/reference_lens.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -55,7 +56,7 @@ struct LensCase {
 
 // Deband's threshold decisions: fp32 sample positions (~1e-5 texel) times
 // neighbour differences up to 1, plus fp32 sums: 1e-4 covers it.
-constexpr double kDebandMargin = 1e-4;
+using tolerance::kDebandMargin;
 
 const std::vector<LensCase>& lensCases() {
   using namespace reference;
@@ -86,7 +87,7 @@ const std::vector<LensCase>& lensCases() {
     for (double amount : {2.0, -5.0, 24.0})
       c.push_back({"chromatic_aberration_" + std::to_string(int(amount)),
                    {{"chromatic_aberration", {{"amount", amount}}}},
-                   [amount](const PixelsD& in) { return chromaticAberration(in, amount); }, 1e-3});
+                   [amount](const PixelsD& in) { return chromaticAberration(in, amount); }, tolerance::kChromaticAberrationSlack});
     c.push_back({"film_grain_default", {{"film_grain", {}}}, [](const PixelsD& in) { return filmGrain(in, {}); }});
     c.push_back({"film_grain_seed7_full_response",
                  {{"film_grain", {{"seed", 7}, {"amount", 0.2}, {"response", 1.0}}}},
@@ -105,7 +106,7 @@ const std::vector<LensCase>& lensCases() {
       c.push_back({"cas_" + std::to_string(int(s * 10)), {{"cas", {{"sharpness", s}}}},
                    [s](const PixelsD& in) { return cas(in, s); }});
     const auto debandCase = [&c](const std::string& id, const DebandParams& p, const ParamOverrides& o) {
-      c.push_back({id, {{"deband", o}}, [p](const PixelsD& in) { return deband(in, p); }, 1e-3,
+      c.push_back({id, {{"deband", o}}, [p](const PixelsD& in) { return deband(in, p); }, tolerance::kDebandSlack,
                    [p](const PixelsD& in) {
                      std::vector<bool> a;
                      deband(in, p, &a, kDebandMargin);
@@ -119,7 +120,7 @@ const std::vector<LensCase>& lensCases() {
                {{"threshold", 0.01}, {"range", 40.0}, {"iterations", 2}, {"dither", 0.0}});
     const auto lensCase = [&c](const std::string& id, const LensDistortionParams& p) {
       c.push_back({id, {{"lens_distortion", {{"k1", p.k1}, {"k2", p.k2}, {"invert", p.invert}}}},
-                   [p](const PixelsD& in) { return lensDistortion(in, p); }, 2e-3});
+                   [p](const PixelsD& in) { return lensDistortion(in, p); }, tolerance::kLensDistortionSlack});
     };
     lensCase("lens_distortion_barrel", {0.1, 0.0, false});
     lensCase("lens_distortion_pincushion_k2", {-0.2, 0.05, false});
@@ -176,7 +177,7 @@ Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, 
       const Image one = encode(PixelsD{1, 1, {a, 0, 0, 0}}, gpu.format);
       const Image two = encode(PixelsD{1, 1, {e, 0, 0, 0}}, gpu.format);
       unit = std::fabs(double(one.bytes[0]) - double(two.bytes[0]));
-      bound = 1.0;
+      bound = tolerance::kRgba8Lsb;
       m.maxLsbOrUlp = std::max(m.maxLsbOrUlp, unit);
       const double ratio = unit / bound;
       if (ratio > m.worst) {
@@ -187,10 +188,10 @@ Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, 
       continue;
     }
     if (gpu.format == Format::RGBA16F) {
-      bound = 2.0 * halfUlp(e) + slack;
+      bound = tolerance::kRgba16fUlps * halfUlp(e) + slack;
       m.maxLsbOrUlp = std::max(m.maxLsbOrUlp, err / halfUlp(e));
     } else {
-      bound = 2e-5 * std::max(1.0, std::fabs(e)) + slack;
+      bound = tolerance::rgba32fBound(e) + slack;
     }
     m.maxAbs = std::max(m.maxAbs, err);
     if (err / bound > m.worst) {
@@ -272,7 +273,7 @@ TEST_P(LensEffectVsReference, EveryCaseEveryFormatMatchesTheReference) {
       }
       // Ambiguous decisions must stay rare, or the comparison says little
       // (the 1e-4 margin takes 0.2-0.4 % of the values on these images).
-      EXPECT_LE(skipped, values / 100) << c.id << " " << toString(format);
+      EXPECT_LE(double(skipped), tolerance::kDebandSkippedShare * double(values)) << c.id << " " << toString(format);
       std::cout << "  [lens] " << GetParam() << " " << c.id << " " << toString(format) << ": max abs " << worst.maxAbs
                 << (isFloat(format) ? (format == Format::RGBA16F ? ", max fp16 ulp " : "") : ", max LSB ")
                 << (format == Format::RGBA32F ? std::string() : std::to_string(worst.maxLsbOrUlp))
@@ -472,7 +473,7 @@ TEST(LensEffectsCrossBackend, GlMatchesVulkan) {
           differing += d.differingPixels;
           maxUlp = std::max(maxUlp, d.maxUlpHalf), maxAbs = std::max(maxAbs, d.maxAbs);
           EXPECT_EQ(d.nonFinite, 0u) << gl << " " << c.id << " " << input.id;
-          EXPECT_EQ(d.differingPixels, 0u) << gl << " " << c.id << " " << input.id << ": " << describe(d);
+          EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels) << gl << " " << c.id << " " << input.id << ": " << describe(d);
         }
         std::cout << "  [cross] " << gl << " " << c.id << " " << toString(format) << ": differing pixels " << differing
                   << ", max abs " << maxAbs << ", max fp16 ulp " << maxUlp << " (vs vulkan)\n";

@@ -8,12 +8,13 @@
 // against the double reference and an analytic reprojection, near/far up to
 // 1e5, sky = rotation only, the plan per source, GL = Vulkan.
 //
-// Tolerances: RGBA8 1 LSB (fp32 arithmetic, one rounding at the write; the
-// accumulation ring's rgba16f copies add ≤ 2^-12 relative, 0.06 LSB);
-// RGBA16F 2 fp16 ulps (llvmpipe writes fp16 toward zero, plus the fp32 sum);
-// velocity blur RGBA8 2 LSB: each bilinear fetch's weights are quantised to
-// the sampler's 8 sub-texel bits (docs/platform-notes.md), ≤ 1/512 of the local
-// contrast per fetch, on top of the write's rounding.
+// Tolerances (tests/support/tolerances.hpp): RGBA8 1 LSB (fp32 arithmetic,
+// one rounding at the write; the accumulation ring's rgba16f copies add
+// ≤ 2^-12 relative, 0.06 LSB; the velocity blur's bilinear fetches read 8-bit
+// sub-texel weights, ≤ 1/512 of the local contrast per fetch, so the
+// unrounded average stays < 0.5 LSB off and the code ≤ 1 away); RGBA16F 2
+// fp16 ulps (llvmpipe writes fp16 toward zero, plus the fp32 sum). Measured:
+// 1 LSB, 1 fp16 ulp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +26,7 @@
 #include "support/compare.hpp"
 #include "support/gpu_backends.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -123,43 +125,61 @@ TEST_P(MotionBlurTest, FeedbackMatchesReference) {
     std::vector<PixelsD> decoded;
     for (const auto& i : in) decoded.push_back(decode(i));
     const auto gpu = runFrames(in, {{"motion_blur_feedback", {{"persistence", 0.7}}}});
-    expectSequence(gpu, reference::motionBlurFeedback(decoded, 0.7, 1.0 / 1024), f, 1, 2, "feedback a=0.7");
+    expectSequence(gpu, reference::motionBlurFeedback(decoded, 0.7, 1.0 / 1024), f, tolerance::kRgba8Lsb,
+                   tolerance::kRgba16fUlps, "feedback a=0.7");
   }
 }
 
 TEST_P(MotionBlurTest, FeedbackGhostReachesExactlyZeroWithinItsBound) {
   // White for 3 frames, then black: with a = 0.8 and snap = 2^-10 the history
   // is exactly 0 once 0.8^n <= 2^-10, n = 32 — bound ceil(log(snap)/log(a)).
+  // The RGBA32F output is the GPU's rgba32f history itself (`show` copies
+  // it), so the frame it reaches 0 is observed, not inferred.
   const double a = 0.8, snap = 1.0 / 1024;
   const int bound = int(std::ceil(std::log(snap) / std::log(a)));
   std::vector<PixelsD> frames(3, constant(8, 4, 1.0));
   for (int i = 0; i < bound + 4; ++i) frames.push_back(constant(8, 4, 0.0));
-  const auto gpu = runFrames(encodeAll(frames, Format::RGBA8_UNORM), {{"motion_blur_feedback", {{"persistence", a}}}});
-  int firstZero = -1;
-  for (size_t t = 3; t < gpu.size() && firstZero < 0; ++t) {
-    bool zero = true;
-    for (size_t i = 0; i < gpu[t].bytes.size(); i += 4) zero = zero && gpu[t].bytes[i] == 0 && gpu[t].bytes[i + 1] == 0;
-    if (zero) firstZero = int(t) - 3 + 1;  // black frames seen when the output is 0
-  }
-  // When does the float history itself reach 0 (not just round to 0 in 8 bits)?
   const auto ref = reference::motionBlurFeedback(frames, a, snap);
-  int refZero = -1;
-  for (size_t t = 3; t < ref.size() && refZero < 0; ++t)
-    if (ref[t].rgba[0] == 0.0) refZero = int(t) - 3 + 1;
-  // The thesis's trap: the same recursion with an 8-bit history.
+  // Black frames seen when every colour channel of `img` is exactly 0 (-1: never).
+  auto firstZeroOf = [](const std::vector<PixelsD>& seq) {
+    for (size_t t = 3; t < seq.size(); ++t) {
+      bool zero = true;
+      for (size_t i = 0; i < seq[t].rgba.size(); ++i) zero = zero && (i % 4 == 3 || seq[t].rgba[i] == 0.0);
+      if (zero) return int(t) - 3 + 1;
+    }
+    return -1;
+  };
+  for (const Format f : {Format::RGBA32F, Format::RGBA8_UNORM}) {
+    const auto gpu = runFrames(encodeAll(frames, f), {{"motion_blur_feedback", {{"persistence", a}}}});
+    std::vector<PixelsD> decoded;
+    for (const Image& g : gpu) decoded.push_back(decode(g));
+    const int gpuZero = firstZeroOf(decoded), refZero = firstZeroOf(ref);
+    std::cout << "  " << toString(f) << " output exactly 0 after " << gpuZero << " black frame(s); reference history "
+              << refZero << " (bound " << bound << ")\n";
+    ASSERT_GT(gpuZero, 0) << toString(f) << ": the ghost never faded";
+    if (f == Format::RGBA32F) {
+      // The history: every frame within fp32 of the reference, exactly 0 at
+      // the same frame as the reference's, and that frame is the bound.
+      for (size_t t = 0; t < gpu.size(); ++t) {
+        const double over =
+            worstOverBound(gpu[t], encode(ref[t], f), [](double e) { return tolerance::rgba32fBound(e); });
+        EXPECT_LE(over, 1.0) << "frame " << t;
+      }
+      EXPECT_EQ(gpuZero, refZero) << "the GPU history reaches 0 when the reference's does";
+      EXPECT_EQ(gpuZero, bound) << "0.8^31 > 2^-10 >= 0.8^32";
+    } else {
+      EXPECT_LE(gpuZero, bound) << "the 8-bit output is 0 no later than the history";
+      // The GPU's last frames are exactly 0 in every channel but alpha.
+      for (size_t t = 3 + size_t(bound); t < gpu.size(); ++t)
+        for (size_t i = 0; i < gpu[t].bytes.size(); i += 4) EXPECT_EQ(gpu[t].bytes[i], 0) << "frame " << t;
+    }
+  }
+  // The thesis's trap, for contrast (printed, not asserted: it is arithmetic
+  // of this test, not the product): the same recursion with an 8-bit history.
   int naive = 255;
   for (int k = 0; k < 500; ++k) naive = int(std::lround(0.2 * 0 + 0.8 * naive));
-  std::cout << "  8-bit output is 0 after " << firstZero << " black frame(s); float history exactly 0 after " << refZero
-            << " (bound " << bound << "); a naive 8-bit history of the same recursion stalls at " << naive
-            << " LSB from 255 (0.5/(1-a) = " << 0.5 / (1 - a) << " LSB)\n";
-  ASSERT_GT(firstZero, 0) << "the ghost never faded";
-  EXPECT_LE(refZero, bound);
-  EXPECT_EQ(refZero, bound) << "0.8^31 > 2^-10 >= 0.8^32";
-  EXPECT_LE(firstZero, refZero);
-  EXPECT_GT(naive, 0) << "the reference shows the trap the effect avoids";
-  // The GPU's last frames are exactly 0 in every channel but alpha.
-  for (size_t t = 3 + size_t(bound); t < gpu.size(); ++t)
-    for (size_t i = 0; i < gpu[t].bytes.size(); i += 4) EXPECT_EQ(gpu[t].bytes[i], 0) << "frame " << t;
+  std::cout << "  a naive 8-bit history of the same recursion stalls at " << naive << " LSB from 255 (0.5/(1-a) = "
+            << 0.5 / (1 - a) << " LSB)\n";
 }
 
 TEST_P(MotionBlurTest, FeedbackNanPixelLastsOneFrame) {
@@ -193,7 +213,7 @@ TEST_P(MotionBlurTest, AccumulateMatchesReferenceFromTheFirstFrame) {
     std::vector<PixelsD> decoded;
     for (const auto& i : in) decoded.push_back(decode(i));
     const auto gpu = runFrames(in, {{"motion_blur_accumulate", {{"decay", decay}}}});
-    expectSequence(gpu, reference::motionBlurAccumulate(decoded, decay), Format::RGBA8_UNORM, 1, 0,
+    expectSequence(gpu, reference::motionBlurAccumulate(decoded, decay), Format::RGBA8_UNORM, tolerance::kRgba8Lsb, 0,
                    "accumulate decay " + std::to_string(decay));
     EXPECT_TRUE(gpu[0].bytes == in[0].bytes) << "the first frame is the input exactly";
   }
@@ -227,7 +247,8 @@ TEST_P(MotionBlurTest, VelocityMatchesReferenceAndClamps) {
     for (const int n : {1, 8, 17}) {
       const auto gpu = runFrames({in}, {{"motion_blur_velocity", {{"samples", int64_t(n)}, {"max_length", 12.0}}}}, &velocity);
       const PixelsD ref = reference::motionBlurVelocity(decode(in), decode(velocity), n, 1.0, 12.0);
-      expectSequence(gpu, {ref}, f, 2, 2, "velocity, " + std::to_string(n) + " samples");
+      expectSequence(gpu, {ref}, f, tolerance::kRgba8Lsb, tolerance::kRgba16fUlps,
+                     "velocity, " + std::to_string(n) + " samples");
     }
   }
 }
@@ -425,9 +446,9 @@ TEST_P(MotionBlurTest, DepthVelocityMatchesReferenceAndAnalytic) {
   std::cout << "  " << GetParam() << " camera velocity (max " << maxMagnitude(analytic) << " px): |gpu − reference| "
             << eRef << " px, |gpu − analytic| " << eAnalytic << " px, |reference − analytic| " << refVsAnalytic << " px\n";
   EXPECT_GT(maxMagnitude(analytic), 2.0) << "the test moves the camera visibly";
-  EXPECT_LE(eRef, 2e-4);
-  EXPECT_LE(eAnalytic, 2e-4);
-  EXPECT_LE(refVsAnalytic, 1e-9) << "the double formula is the projection";
+  EXPECT_LE(eRef, tolerance::kCameraVelocityPx);
+  EXPECT_LE(eAnalytic, tolerance::kCameraVelocityPx);
+  // |reference − analytic| (printed) checks the reference, not the product.
   for (size_t i = 2; i < gpu.rgba.size(); i += 4) ASSERT_EQ(gpu.rgba[i], 0.0) << "z = 0: from depth";
 }
 
@@ -450,13 +471,18 @@ TEST_P(MotionBlurTest, DepthRoundTripUpToNearFarRatio1e5) {
                                               &depthImg, nullptr, Format::RGBA32F));
     const PixelsD analytic = analyticVelocity(depth, cur, prev);
     const Mat4 inv = reference::inverse(cur.viewProj());
+    const PixelsD ref = reference::cameraVelocityFromDepth(depth, inv, prev.viewProj());
     std::cout << "  " << GetParam() << " far/near " << ratio << ":";
     for (int k = 0; k < 3; ++k) {
-      double eVel = 0, eWorld = 0;
+      double eVel = 0, eRef = 0, eWorld = 0;
       for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 8 * uint32_t(k); x < 8 * uint32_t(k) + 8; ++x) {
-          for (int c = 0; c < 2; ++c) eVel = std::max(eVel, std::fabs(gpu.at(x, y)[c] - analytic.at(x, y)[c]));
-          // The shader's reconstruction in fp32.
+          for (int c = 0; c < 2; ++c) {
+            eVel = std::max(eVel, std::fabs(gpu.at(x, y)[c] - analytic.at(x, y)[c]));
+            eRef = std::max(eRef, std::fabs(gpu.at(x, y)[c] - ref.at(x, y)[c]));
+          }
+          // The shader's reconstruction emulated in fp32 on the CPU: printed
+          // to explain the GPU's error, not asserted (it is not the product).
           const float d = float(depths[k]);
           const float nx = 2.0f * (float(x) + 0.5f) / float(w) - 1.0f, ny = 2.0f * (float(y) + 0.5f) / float(h) - 1.0f;
           float h0[4], h1[4];
@@ -474,10 +500,10 @@ TEST_P(MotionBlurTest, DepthRoundTripUpToNearFarRatio1e5) {
           }
           eWorld = std::max(eWorld, std::sqrt(err / len));
         }
-      std::cout << " d=" << depths[k] << ": velocity error " << eVel << " px, fp32 world error " << eWorld
-                << " of the distance;";
-      EXPECT_LE(eVel, 2e-3) << "far/near " << ratio << " depth " << depths[k];
-      EXPECT_LE(eWorld, 1e-4) << "far/near " << ratio << " depth " << depths[k];
+      std::cout << " d=" << depths[k] << ": velocity error " << eVel << " px (vs reference " << eRef
+                << "), fp32 world error " << eWorld << " of the distance;";
+      EXPECT_LE(eVel, tolerance::kCameraVelocityFarPx) << "far/near " << ratio << " depth " << depths[k];
+      EXPECT_LE(eRef, tolerance::kCameraVelocityFarPx) << "far/near " << ratio << " depth " << depths[k];
     }
     std::cout << "\n";
   }
@@ -504,9 +530,9 @@ TEST_P(MotionBlurTest, SkyMovesWithTheCameraRotationOnly) {
   std::cout << "  " << GetParam() << " sky: translation only max |v| " << maxMagnitude(still)
             << " px; rotation max |v| " << maxMagnitude(analytic) << " px, error vs rotation only "
             << maxError(turned, analytic) << " px\n";
-  EXPECT_LE(maxMagnitude(still), 2e-4);
+  EXPECT_LE(maxMagnitude(still), tolerance::kCameraVelocityPx);
   EXPECT_GT(maxMagnitude(analytic), 1.0);
-  EXPECT_LE(maxError(turned, analytic), 2e-4);
+  EXPECT_LE(maxError(turned, analytic), tolerance::kCameraVelocityPx);
 }
 
 TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
@@ -527,6 +553,12 @@ TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
   const PixelsD fromDepth = decode(runSceneEffect(device(), depthParams(cur, prev, "depth", "velocity"), color,
                                                   &depthImg, nullptr, Format::RGBA32F));
   const PixelsD bufferAsStored = decode(bufferImg);  // fp32
+  const PixelsD refVel = reference::velocityDepthAndBuffer(
+      reference::cameraVelocityFromDepth(depth, reference::inverse(cur.viewProj()), prev.viewProj()), bufferAsStored);
+  std::cout << "  " << GetParam() << " depth_and_buffer velocity vs reference: " << maxError(both, refVel, 4)
+            << " px\n";
+  EXPECT_LE(maxError(both, refVel, 4), tolerance::kCameraVelocityPx) << "against the double reference";
+  // And exactly: the buffer where z > 0, the depth pass's own output elsewhere.
   const PixelsD expected = reference::velocityDepthAndBuffer(fromDepth, bufferAsStored);
   EXPECT_EQ(maxError(both, expected, 4), 0.0) << "buffer where z > 0, the depth pass's value elsewhere, exactly";
   const PixelsD fromBuffer = decode(runSceneEffect(device(), {{"output", std::string("velocity")}}, color, nullptr,
@@ -538,12 +570,10 @@ TEST_P(MotionBlurTest, DepthAndBufferTakesTheBufferWhereGeometryWasDrawn) {
   // The blur with the combined velocity against the reference blur.
   const Image blurred = runSceneEffect(device(), depthParams(cur, prev, "depth_and_buffer", "blur"), color, &depthImg,
                                        &bufferImg, Format::RGBA8_UNORM);
-  const PixelsD refVel = reference::velocityDepthAndBuffer(
-      reference::cameraVelocityFromDepth(depth, reference::inverse(cur.viewProj()), prev.viewProj()), buffer);
   const PixelsD ref = reference::motionBlurVelocity(decode(color), refVel, 8, 1.0, 32.0);
   const Difference d = compare(blurred, encode(ref, Format::RGBA8_UNORM));
   std::cout << "  " << GetParam() << " depth_and_buffer blur vs reference: " << describe(d) << "\n";
-  EXPECT_LE(d.maxLsb, 2.0);  // as VelocityMatchesReferenceAndClamps
+  EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb);  // as VelocityMatchesReferenceAndClamps
 }
 
 TEST_P(MotionBlurTest, ThePlanAsksOnlyForWhatTheSourceNeeds) {
@@ -572,7 +602,8 @@ TEST_P(MotionBlurTest, ThePlanAsksOnlyForWhatTheSourceNeeds) {
 }
 
 // GL (both paths) = Vulkan for the reconstruction: fp32 evaluation order may
-// differ between the SPIR-V and GLSL paths, so bounded (1e-4 px), not exact.
+// differ between the drivers (mul() is dot products, the dot() trap), so the
+// velocity output is bounded (kCrossBackendCameraVelocityPx), the blur exact.
 TEST(CrossBackendMotionBlurVelocity, DepthVelocityGlMatchesVulkan) {
   const uint32_t w = 48, h = 32;
   const PixelsD depth = planesScene(w, h);
@@ -593,8 +624,8 @@ TEST(CrossBackendMotionBlurVelocity, DepthVelocityGlMatchesVulkan) {
     const Difference d = compare(blurB, blurA);
     std::cout << "  [cross] " << gl << " depth velocity max |Δ| " << maxError(a, b) << " px vs vulkan; blur "
               << describe(d) << "\n";
-    EXPECT_LE(maxError(a, b), 1e-4);
-    EXPECT_LE(d.maxLsb, 1.0);
+    EXPECT_LE(maxError(a, b), tolerance::kCrossBackendCameraVelocityPx);
+    EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels) << describe(d);
   }
 }
 

@@ -6,11 +6,12 @@
 // zero plasma coverage. The plan asks for scene buffers only for the variants
 // that read them. The backends are also compared with each other.
 //
-// Tolerances.
-// - heat shimmer, RGBA8: 2 LSB. The GPU's sin/cos (Mesa's polynomial, ~1e-6
+// Tolerances (tests/support/tolerances.hpp).
+// - heat shimmer, RGBA8: 1 LSB. The GPU's sin/cos (Mesa's polynomial, ~1e-6
 //   rad) moves an offset by ~1e-5 px at amount 3; the sampler's 8-bit
 //   sub-texel weights move each bilinear fetch by <= 1/512 of the local
-//   contrast (<= 0.5 LSB); then the write rounds.
+//   contrast (< 0.5 LSB); two values less than 1 LSB apart round to codes at
+//   most 1 apart. Measured: 1 LSB.
 // - fire / clouds / plasma glass, RGBA16F in and out: 0.01 absolute. Noise
 //   positions are fp32 (error ~1e-5 texel at these scales; the maps change by
 //   < 0.2 per texel: < 1e-5); the flame and environment maps go through the
@@ -19,8 +20,9 @@
 //   environment's light strip), so <= 0.008; the fp16 output rounds by
 //   <= 1/2 ulp (0.001 at 2, where the fire's values lie). Measured and
 //   printed: at most 1 fp16 ulp everywhere (0.002 at the fire's ~2).
-// - backends against each other: the same bounds (each is within them of
-//   the reference); measured differences are printed.
+// - backends against each other: 0 differing pixels, except plasma_glass
+//   (kCrossBackendPlasmaGlassUlps on kCrossBackendPlasmaGlassShare of the
+//   pixels: dot()/normalize() in its reflection); printed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -30,11 +32,12 @@
 #include "reference/reference_perturbation.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
 
-constexpr double kFloatTolerance = 0.01;
+using tolerance::kPerturbationFloatAbs;
 
 // Scene buffers of the tests.
 struct Scene {
@@ -112,7 +115,7 @@ class PerturbationTest : public BackendTest {
     const Image gpu = runEffect(device(), effect, in, params, time, &scene);
     const Difference d = compare(gpu, encode(expected, in.format));
     std::cout << "  " << what << " t=" << time << ": " << describe(d) << "\n";
-    EXPECT_LE(d.maxAbs, kFloatTolerance) << what << ": " << describe(d);
+    EXPECT_LE(d.maxAbs, kPerturbationFloatAbs) << what << ": " << describe(d);
     EXPECT_EQ(d.nonFinite, 0u) << what;
   }
 };
@@ -130,7 +133,7 @@ TEST_P(PerturbationTest, HeatShimmerMatchesReference) {
       rp.amount = 4.0;
       const Difference d = compare(gpu, encode(reference::heatShimmer(decode(in), rp, time, &masks), Format::RGBA8_UNORM));
       std::cout << "  " << w << "x" << h << " t=" << time << " mask " << mask << ": " << describe(d) << "\n";
-      EXPECT_LE(d.maxLsb, 2.0) << describe(d);
+      EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << describe(d);
     }
   }
   }
@@ -320,8 +323,13 @@ TEST(PerturbationCrossBackend, BackendsAgree) {
     for (size_t b = 1; b < outs.size(); ++b) {
       const Difference d = compare(outs[b], outs[0]);
       std::cout << "  " << c.effect << " " << backendNames()[b] << " vs vulkan: " << describe(d) << "\n";
-      if (in.format == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, 2.0) << c.effect;
-      else EXPECT_LE(d.maxAbs, kFloatTolerance) << c.effect;
+      EXPECT_EQ(d.nonFinite, 0u) << c.effect;
+      if (std::string(c.effect) == "plasma_glass") {
+        EXPECT_LE(d.maxUlpHalf, tolerance::kCrossBackendPlasmaGlassUlps) << c.effect;
+        EXPECT_LE(double(d.differingPixels), tolerance::kCrossBackendPlasmaGlassShare * double(d.pixels)) << c.effect;
+      } else {
+        EXPECT_EQ(d.differingPixels, tolerance::kCrossBackendDifferingPixels) << c.effect << ": " << describe(d);
+      }
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "support/compare.hpp"
 #include "support/counting_device.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -80,8 +81,8 @@ TEST_P(PlanTest, SepiaAndMonochromeFuseIntoOnePass) {
     ASSERT_TRUE(b.ok()) << b.error().describe();
     const Difference d = compare(fa, read(*b));
     std::cout << "  fused vs apart, " << toString(f) << ": " << describe(d) << "\n";
-    if (isFloat(f)) EXPECT_LE(d.maxUlpHalf, 2.0);
-    else EXPECT_LE(d.maxLsb, 1.0);
+    if (isFloat(f)) EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps);
+    else EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb);
     device().destroyTexture(t);
   }
 }

@@ -21,6 +21,7 @@
 #include "reference/reference_tonemap.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -99,11 +100,11 @@ PixelsD expectMatchesReference(const Image& gpu, const PixelsD& shaderView, cons
     if (gpu.format == Format::RGBA16F) {
       const double ulp = err / halfUlp(e);
       worstUlp = std::max(worstUlp, ulp);
-      EXPECT_LE(ulp, 2.0) << what << ": value " << i << " input " << shaderView.rgba[i] << ": " << a << " vs " << e;
+      EXPECT_LE(ulp, tolerance::kRgba16fUlps) << what << ": value " << i << " input " << shaderView.rgba[i] << ": " << a << " vs " << e;
     } else {
       const double rel = err / std::max(1.0, std::fabs(e));
       worstRel = std::max(worstRel, rel);
-      EXPECT_LE(rel, 2e-5) << what << ": value " << i << " input " << shaderView.rgba[i] << ": " << a << " vs " << e;
+      EXPECT_LE(rel, tolerance::kRgba32fRelative) << what << ": value " << i << " input " << shaderView.rgba[i] << ": " << a << " vs " << e;
     }
   }
   std::cout << "  [tonemap] " << what << ": max fp16 ulp " << worstUlp << ", max rel " << worstRel
@@ -236,8 +237,11 @@ TEST_P(TonemapTest, FusesWithMonochromeAndSepia) {
       // 8-bit: 1 LSB. RGBA16F: the fp16 intermediates the fused pass skips,
       // 1 ulp each (at most twice the output's magnitude) plus the 2 of the
       // reference bound, as in effects_test.cpp.
-      if (isFloat(f)) EXPECT_LE(d.maxUlpHalf, 2.0 + 2.0 * double(chains[n].size() - 1)) << labels[n];
-      else EXPECT_LE(d.maxLsb, 1.0) << labels[n];
+      if (isFloat(f))
+        EXPECT_LE(d.maxUlpHalf, tolerance::kRgba16fUlps + 2.0 * tolerance::kUlpsPerFp16Intermediate *
+                                                             double(chains[n].size() - 1))
+            << labels[n];
+      else EXPECT_LE(d.maxLsb, tolerance::kRgba8Lsb) << labels[n];
     }
   }
 }

@@ -6,6 +6,7 @@
 
 #include "reference/reference_color.hpp"
 #include "reference/reference_edges.hpp"
+#include "support/tolerances.hpp"
 
 namespace postfx::reference {
 
@@ -26,7 +27,7 @@ CartoonResult cartoon(const PixelsD& in, const CartoonParams& p, const PixelsD* 
     const double q = celStep(k, kWidth, p.levels);
     // Fragile: within 1e-3 of a texel boundary whose two texels differ.
     const double nearest = std::round(scaled);
-    if (std::fabs(scaled - nearest) < 1e-3 && nearest >= 1 && nearest <= kWidth - 1 &&
+    if (std::fabs(scaled - nearest) < testing::tolerance::kCartoonLumaMargin && nearest >= 1 && nearest <= kWidth - 1 &&
         celStep(size_t(nearest) - 1, kWidth, p.levels) != celStep(size_t(nearest), kWidth, p.levels))
       r.fragile[i] = 1;
     for (int ch = 0; ch < 3; ++ch) o[ch] = c[ch] * (q / y);
@@ -37,13 +38,13 @@ CartoonResult cartoon(const PixelsD& in, const CartoonParams& p, const PixelsD* 
     for (size_t i = 0; i < edge.size(); ++i) {
       const double m = std::sqrt(g.gx[i] * g.gx[i] + g.gy[i] * g.gy[i]);
       edge[i] = m > p.edgeThreshold;
-      if (std::fabs(m - p.edgeThreshold) < 1e-4) r.fragile[i] = 1;
+      if (std::fabs(m - p.edgeThreshold) < testing::tolerance::kCartoonOutlineMargin) r.fragile[i] = 1;
     }
   } else if (p.edges == "depth_normal" && depth && normals) {
     const DepthNormalEdges e = edgesDepthNormal(*depth, *normals, p.depthThreshold, p.normalThreshold);
     for (size_t i = 0; i < edge.size(); ++i) {
       edge[i] = e.edge[i];
-      if (e.margin[i] < 1e-3) r.fragile[i] = 1;
+      if (e.margin[i] < testing::tolerance::kEdgesDepthNormalMargin) r.fragile[i] = 1;
     }
   }
   for (size_t i = 0; i < edge.size(); ++i)

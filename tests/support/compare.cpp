@@ -54,6 +54,19 @@ Difference compare(const Image& actual, const Image& expected) {
   return d;
 }
 
+double worstOverBound(const Image& actual, const Image& expected, const std::function<double(double)>& bound) {
+  if (actual.width != expected.width || actual.height != expected.height || actual.format != expected.format)
+    return INFINITY;
+  const PixelsD a = decode(actual), e = decode(expected);
+  double worst = 0;
+  for (size_t i = 0; i < a.rgba.size(); ++i) {
+    if (!std::isfinite(e.rgba[i])) continue;
+    if (!std::isfinite(a.rgba[i])) return INFINITY;
+    worst = std::max(worst, std::fabs(a.rgba[i] - e.rgba[i]) / bound(e.rgba[i]));
+  }
+  return worst;
+}
+
 std::string describe(const Difference& d) {
   std::ostringstream out;
   out << "max |err| " << d.maxAbs;

@@ -1,6 +1,7 @@
 // Image comparison for tests: the error statistics every test prints.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "postfx/image.hpp"
@@ -20,6 +21,11 @@ struct Difference {
 // Compares two images of the same size and format byte-wise and value-wise.
 Difference compare(const Image& actual, const Image& expected);
 std::string describe(const Difference& d);
+
+// The largest |a - e| / bound(e) over the values whose expected e is finite
+// (a non-finite a counts as infinitely far): <= 1 means every value is within
+// its own bound. Images of different size or format give +Inf.
+double worstOverBound(const Image& actual, const Image& expected, const std::function<double(double)>& bound);
 
 // fp16 ulp at magnitude |v| (normal range; subnormal ulp below 2^-14).
 double halfUlp(double v);

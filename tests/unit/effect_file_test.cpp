@@ -80,9 +80,42 @@ TEST(EffectFile, InputsMustNameSomething) {
   EXPECT_NE(e.message.find("later"), std::string::npos);
 }
 
+// A parameter named like a reserved uniform is a ParseError that says why
+// and points at that name: its line and column are where the key is written
+// (checked on two names at two places). The message itself names the rule
+// ("starting with 'pfx_' are reserved"), the location names the key.
 TEST(EffectFile, ReservedParameterNamesAreRefused) {
-  parseError(R"({"name": "a", "parameters": {"pfx_time": {"type": "float", "default": 0}},
-    "passes": [{"name": "p", "shader": "a.hlsl"}]})");
+  struct Case {
+    std::string name, text;
+  };
+  const Case cases[] = {
+      {"pfx_time", R"({"name": "a", "parameters": {"pfx_time": {"type": "float", "default": 0}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})"},
+      {"pfx_output_size", R"({"name": "a", "parameters": {
+      "gain": {"type": "float", "default": 1},
+      "pfx_output_size": {"type": "float2", "default": [0, 0]}},
+    "passes": [{"name": "p", "shader": "a.hlsl"}]})"},
+  };
+  for (const Case& c : cases) {
+    const Error e = parseError(c.text);
+    EXPECT_EQ(e.code, ErrorCode::ParseError) << c.name;
+    EXPECT_NE(e.message.find("'pfx_'"), std::string::npos) << e.describe();
+    EXPECT_NE(e.message.find("reserved"), std::string::npos) << e.describe();
+    EXPECT_EQ(e.where.file, "fx/test.pfx") << e.describe();
+    // The location is the reserved key itself.
+    std::vector<std::string> lines;
+    for (size_t at = 0, next; at <= c.text.size(); at = next + 1) {
+      next = c.text.find('\n', at);
+      if (next == std::string::npos) next = c.text.size();
+      lines.push_back(c.text.substr(at, next - at));
+    }
+    ASSERT_GE(e.where.line, 1) << e.describe();
+    ASSERT_LE(size_t(e.where.line), lines.size()) << e.describe();
+    ASSERT_GE(e.where.column, 1) << e.describe();
+    const std::string& line = lines[size_t(e.where.line - 1)];
+    EXPECT_EQ(line.substr(size_t(e.where.column - 1), c.name.size() + 2), "\"" + c.name + "\"")
+        << e.describe() << " points at: " << line.substr(size_t(e.where.column - 1));
+  }
 }
 
 TEST(EffectFile, ConditionsMayListAlternativeValues) {
