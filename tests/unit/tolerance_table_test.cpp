@@ -26,7 +26,7 @@ TEST(ToleranceTable, DocumentMatchesTheConstants) {
   const std::string documented = tableBlockOf(doc, error);
   ASSERT_TRUE(error.empty()) << POSTFX_TESTING_DOC << ": " << error;
   const std::string generated = toleranceTableMarkdown();
-  EXPECT_EQ(documented, generated) << POSTFX_TESTING_DOC << "'s tolerance table disagrees with "
+  EXPECT_TRUE(documented == generated) << POSTFX_TESTING_DOC << "'s tolerance table disagrees with "
                                    << "tests/support/tolerances.cpp:\n"
                                    << lineDiff(documented, generated)
                                    << "regenerate it with: bash tools/tolerance_table.sh";
