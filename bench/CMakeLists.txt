@@ -11,15 +11,7 @@ add_executable(postfx_bench
   bench_accuracy.cpp
   bench_chain.cpp
 )
-target_link_libraries(postfx_bench PRIVATE postfx::core postfx::support benchmark::benchmark)
-if(POSTFX_BUILD_GL)
-  target_link_libraries(postfx_bench PRIVATE postfx::gl)
-  target_compile_definitions(postfx_bench PRIVATE POSTFX_HAVE_GL=1)
-endif()
-if(POSTFX_BUILD_VULKAN)
-  target_link_libraries(postfx_bench PRIVATE postfx::vulkan)
-  target_compile_definitions(postfx_bench PRIVATE POSTFX_HAVE_VULKAN=1)
-endif()
+target_link_libraries(postfx_bench PRIVATE postfx::core postfx::support postfx::headless benchmark::benchmark)
 target_compile_definitions(postfx_bench PRIVATE
   POSTFX_BENCH_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
   POSTFX_BENCH_COPY_EFFECT="${PROJECT_SOURCE_DIR}/tests/effects/copy.pfx")

@@ -1,9 +1,9 @@
 // The backends a benchmark runs on: "vulkan" (lavapipe, headless, no
 // validation layer), "gl-spirv" and "gl-glsl" (llvmpipe through OSMesa, one
-// context each, GL_ARB_gl_spirv or SPIRV-Cross GLSL). Created on first use, so
-// a --benchmark_filter that skips a backend never creates it; released by
-// releaseBackends() before main returns (Mesa tears its state down at exit,
-// after which OSMesa calls crash).
+// context each, GL_ARB_gl_spirv or SPIRV-Cross GLSL), made by postfx::headless.
+// Created on first use, so a --benchmark_filter that skips a backend never
+// creates it; released by releaseBackends() before main returns (Mesa tears
+// its state down at exit, after which OSMesa calls crash).
 #pragma once
 
 #include <string>
@@ -11,23 +11,14 @@
 
 #include "postfx/device.hpp"
 #include "postfx/error.hpp"
+#include "postfx/support/headless.hpp"
 
 namespace postfx::bench {
 
-class Backend {
- public:
-  virtual ~Backend() = default;
-  // The device; for GL, makes its context current on the calling thread
-  // first (every GL call must be made with that context current).
-  virtual Device& device() = 0;
-  const std::string& name() const { return name_; }
-
- protected:
-  explicit Backend(std::string name) : name_(std::move(name)) {}
-
- private:
-  std::string name_;
-};
+// device() makes a GL backend's context current on the calling thread first
+// (every GL call must be made with that context current); name() is the
+// headless name.
+using Backend = headless::HeadlessDevice;
 
 // Every backend this build has, in the order the benchmarks list them.
 std::vector<std::string> backendNames();

@@ -4,9 +4,9 @@
 #include <iostream>
 
 #include "cli_args.hpp"
-#include "headless_device.hpp"
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
+#include "postfx/support/headless.hpp"
 #include "postfx/support/image_io.hpp"
 
 using namespace postfx;
@@ -77,9 +77,9 @@ int apply(const cli::Args& args, Registry& registry) {
   }
   auto image = support::loadImage(args.input);
   if (!image) return fail(image.error());
-  auto headless = cli::createHeadless(args.backend);
-  if (!headless) return fail(headless.error());
-  Device& device = (*headless)->device();
+  auto opened = headless::create(args.backend);  // "vulkan" or "gl" (ShaderPath::Auto)
+  if (!opened) return fail(opened.error());
+  Device& device = (*opened)->device();
   ChainOptions options;
   options.outputFormat = outFormat;
   options.fuse = args.fuse;

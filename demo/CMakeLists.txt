@@ -133,7 +133,7 @@ set(demo_gl_sources
 )
 add_library(postfx_demo_render STATIC render/demo_backend.cpp render/scene_uniforms.cpp ${demo_vulkan_sources} ${demo_gl_sources})
 target_include_directories(postfx_demo_render PRIVATE ${POSTFX_GLCOREARB_DIR})
-target_link_libraries(postfx_demo_render PUBLIC postfx_demo_scene postfx::vulkan postfx::gl glfw)
+target_link_libraries(postfx_demo_render PUBLIC postfx_demo_scene postfx::vulkan postfx::gl postfx::gl_osmesa glfw)
 postfx_warnings(postfx_demo_render)
 
 # --- the application (app/) --------------------------------------------------------

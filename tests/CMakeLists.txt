@@ -75,7 +75,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   target_link_libraries(postfx_test_support PUBLIC postfx::core postfx::gl postfx::vulkan postfx::support
-                        GTest::gtest ${CMAKE_DL_LIBS})
+                        postfx::headless postfx::gl_osmesa GTest::gtest ${CMAKE_DL_LIBS})
   postfx_warnings(postfx_test_support)
 
   add_executable(postfx_gpu_tests
@@ -167,8 +167,8 @@ endif()
 # --- Steady state: a counting operator new, so its own binary ----------------
 if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   add_executable(postfx_steady_state_tests steady/steady_state_test.cpp)
-  target_link_libraries(postfx_steady_state_tests PRIVATE postfx::core postfx::gl postfx::vulkan postfx::support
-                        GTest::gtest_main)
+  target_link_libraries(postfx_steady_state_tests PRIVATE postfx::core postfx::gl postfx::gl_osmesa postfx::vulkan
+                        postfx::support GTest::gtest_main)
   target_compile_definitions(postfx_steady_state_tests PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   postfx_warnings(postfx_steady_state_tests)

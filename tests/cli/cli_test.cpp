@@ -183,6 +183,23 @@ TEST(CliPlan, NeedsNoGpuContext) {
   EXPECT_NE(without.output.find("fused(sepia+monochrome)"), std::string::npos);
 }
 
+// A backend that cannot start is a device error (exit 1, one line naming the
+// backend and what failed), never a crash: OSMesa given a gallium driver that
+// does not exist used to die inside OSMesaCreateContextAttribs (exit 139).
+TEST(CliErrors, UnavailableBackendIsAnErrorNotACrash) {
+  const std::string dir = std::string(POSTFX_CLI_WORK_DIR) + "/no_driver";
+  fs::create_directories(dir);
+  const std::string png = dir + "/in.png";
+  ASSERT_TRUE(support::savePng(png, encode(support::noise(8, 8), Format::RGBA8_SRGB)).ok());
+  const std::string apply = " --effect sepia " + png + " " + dir + "/o.png";
+  expectOneLineError(run("apply --backend gl" + apply, "GALLIUM_DRIVER=nonexistent "), 1,
+                     "backend 'gl': OsmesaContext: GALLIUM_DRIVER='nonexistent'");
+  expectOneLineError(run("apply --backend gl" + apply, "GALLIUM_DRIVER=zink "), 1, "GALLIUM_DRIVER='zink'");
+  expectOneLineError(run("apply --backend vulkan" + apply, "VK_ICD_FILENAMES=/nonexistent/icd.json "), 1,
+                     "backend 'vulkan': vkCreateInstance failed");
+  EXPECT_FALSE(fs::exists(dir + "/o.png"));
+}
+
 // --- Bad inputs a user hands the tool: each was a silent wrong success --------
 // (exit 0 with garbage, a truncated file or a destroyed input). The table this
 // prints (also written to cli_work/bad_inputs.md) is docs/testing.md's.

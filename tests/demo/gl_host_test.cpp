@@ -20,6 +20,7 @@
 #include "postfx/chain.hpp"
 #include "postfx/color.hpp"
 #include "postfx/gl/gl_device.hpp"
+#include "postfx/support/osmesa_context.hpp"
 #include "render/demo_backend.hpp"
 #include "support/gpu_fixture.hpp"
 
@@ -153,7 +154,7 @@ struct StateGl {
   PFNGLISENABLEDPROC IsEnabled = nullptr;
   PFNGLGETBOOLEANVPROC GetBooleanv = nullptr;
   void load() {
-    auto get = gl::OsmesaContext::procAddress();
+    auto get = support::OsmesaContext::procAddress();
     GetIntegerv = reinterpret_cast<PFNGLGETINTEGERVPROC>(get("glGetIntegerv"));
     IsEnabled = reinterpret_cast<PFNGLISENABLEDPROC>(get("glIsEnabled"));
     GetBooleanv = reinterpret_cast<PFNGLGETBOOLEANVPROC>(get("glGetBooleanv"));

@@ -13,6 +13,7 @@
 
 #include "postfx/chain.hpp"
 #include "postfx/gl/gl_device.hpp"
+#include "postfx/support/osmesa_context.hpp"
 #include "postfx/support/test_images.hpp"
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
@@ -91,10 +92,10 @@ struct HostGl {
 };
 
 TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
-  auto context = gl::OsmesaContext::create();
+  auto context = support::OsmesaContext::create();
   ASSERT_TRUE(context.ok()) << context.error().describe();
   HostGl glh;
-  const std::string missing = glh.load(gl::OsmesaContext::procAddress());
+  const std::string missing = glh.load(support::OsmesaContext::procAddress());
   ASSERT_TRUE(missing.empty()) << "missing GL function " << missing;
 
   const Image input = encode(support::photoLike(kWidth, kHeight), Format::RGBA8_UNORM);
@@ -168,7 +169,7 @@ TEST(HostIntegration, glspirv_hostContextAndImportedTexture) {
   Image viaImport, viaOwn;
   {
     gl::DeviceOptions options;
-    options.getProcAddress = gl::OsmesaContext::procAddress();
+    options.getProcAddress = support::OsmesaContext::procAddress();
     options.shaderPath = gl::ShaderPath::Spirv;
     options.captureDebugOutput = true;
     auto created = gl::createDevice(options);

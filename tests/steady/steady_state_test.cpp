@@ -17,6 +17,7 @@
 
 #include "postfx/chain.hpp"
 #include "postfx/gl/gl_device.hpp"
+#include "postfx/support/osmesa_context.hpp"
 #include "postfx/support/test_images.hpp"
 #include "postfx/vulkan/vulkan_device.hpp"
 
@@ -116,10 +117,10 @@ TEST(SteadyState, VulkanApplyAllocatesNothing) {
 
 void glCase(gl::ShaderPath path, const char* name) {
   Registry registry = Registry::withBuiltins();
-  auto context = gl::OsmesaContext::create();
+  auto context = support::OsmesaContext::create();
   ASSERT_TRUE(context.ok()) << context.error().describe();
   gl::DeviceOptions options;
-  options.getProcAddress = gl::OsmesaContext::procAddress();
+  options.getProcAddress = support::OsmesaContext::procAddress();
   options.shaderPath = path;
   auto device = gl::createDevice(options);
   ASSERT_TRUE(device.ok()) << device.error().describe();

@@ -5,70 +5,19 @@
 
 #include <map>
 
-#include "postfx/gl/gl_device.hpp"
-#include "postfx/vulkan/vulkan_device.hpp"
-
 namespace postfx::testing {
-namespace {
-
-class VulkanBackend final : public TestBackend {
- public:
-  explicit VulkanBackend(std::unique_ptr<vulkan::VulkanDevice> d) : device_(std::move(d)) {}
-  Device& device() override { return *device_; }
-  std::vector<std::string> debugMessages() const override { return device_->debugMessages(); }
-
- private:
-  std::unique_ptr<vulkan::VulkanDevice> device_;
-};
-
-class GlBackend final : public TestBackend {
- public:
-  GlBackend(std::unique_ptr<gl::OsmesaContext> c, std::unique_ptr<gl::GlDevice> d)
-      : context_(std::move(c)), device_(std::move(d)) {}
-  ~GlBackend() override {
-    context_->makeCurrent();
-    device_.reset();
-  }
-  Device& device() override {
-    context_->makeCurrent();
-    return *device_;
-  }
-  std::vector<std::string> debugMessages() const override { return device_->debugMessages(); }
-
- private:
-  std::unique_ptr<gl::OsmesaContext> context_;
-  std::unique_ptr<gl::GlDevice> device_;
-};
-
-}  // namespace
 
 std::unique_ptr<TestBackend> createTestBackend(const std::string& name, std::string& error) {
-  if (name == "vulkan") {
-    vulkan::HeadlessOptions options;
+  for (const std::string& headlessName : headless::backendNames()) {
+    if (headless::identifier(headlessName) != name) continue;
+    headless::Options options;
     options.validation = true;
-    auto d = vulkan::createHeadlessDevice(options);
-    if (!d) {
-      error = d.error().describe();
+    auto created = headless::create(headlessName, options);
+    if (!created) {
+      error = created.error().describe();
       return nullptr;
     }
-    return std::make_unique<VulkanBackend>(std::move(*d));
-  }
-  if (name == "glspirv" || name == "glglsl") {
-    auto context = gl::OsmesaContext::create();
-    if (!context) {
-      error = context.error().describe();
-      return nullptr;
-    }
-    gl::DeviceOptions options;
-    options.getProcAddress = gl::OsmesaContext::procAddress();
-    options.shaderPath = name == "glspirv" ? gl::ShaderPath::Spirv : gl::ShaderPath::Glsl;
-    options.captureDebugOutput = true;
-    auto d = gl::createDevice(options);
-    if (!d) {
-      error = d.error().describe();
-      return nullptr;
-    }
-    return std::make_unique<GlBackend>(std::move(*context), std::move(*d));
+    return std::move(*created);
   }
   error = "unknown backend '" + name + "'";
   return nullptr;

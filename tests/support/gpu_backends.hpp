@@ -1,6 +1,7 @@
-// The backends every GPU test runs on, created headless with their debug
-// layers on: Vulkan with the validation layer, GL (OSMesa, both shader paths)
-// with a KHR_debug callback. Tests fail on any message they report.
+// The backends every GPU test runs on, created headless by postfx::headless
+// with validation on: Vulkan with the validation layer, GL (OSMesa, both
+// shader paths) with a KHR_debug callback. Tests fail on any message they
+// report.
 #pragma once
 
 #include <memory>
@@ -8,24 +9,27 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/support/headless.hpp"
 
 namespace postfx::testing {
 
-// Names as used in test parameters and ctest labels.
+// Names as used in test parameters and ctest labels: the headless names
+// without their dash ("vulkan", "glspirv", "glglsl").
 inline const std::vector<std::string>& backendNames() {
-  static const std::vector<std::string> names = {"vulkan", "glspirv", "glglsl"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> ids;
+    for (const std::string& name : headless::backendNames()) ids.push_back(headless::identifier(name));
+    return ids;
+  }();
   return names;
 }
 
-class TestBackend {
- public:
-  virtual ~TestBackend() = default;
-  virtual Device& device() = 0;
-  // Validation / KHR_debug messages captured since creation.
-  virtual std::vector<std::string> debugMessages() const = 0;
-};
+// device() (GL: made current first) and debugMessages(): the validation /
+// KHR_debug messages captured since creation.
+using TestBackend = headless::HeadlessDevice;
 
-// Creates the named backend; on failure returns null and sets `error`.
+// Creates the backend of that test name, validation on; on failure returns
+// null and sets `error`.
 std::unique_ptr<TestBackend> createTestBackend(const std::string& name, std::string& error);
 
 // One backend per name for the whole test binary (contexts are costly to

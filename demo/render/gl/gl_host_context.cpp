@@ -13,7 +13,7 @@ void* glfwProcAddress(const char* name) { return reinterpret_cast<void*>(glfwGet
 Result<std::unique_ptr<HostContext>> HostContext::create(GLFWwindow* window) {
   std::unique_ptr<HostContext> context(new HostContext());
   if (window == nullptr) {
-    auto osmesa = postfx::gl::OsmesaContext::create();
+    auto osmesa = postfx::support::OsmesaContext::create();
     if (!osmesa.ok()) return osmesa.error();
     context->osmesa_ = std::move(*osmesa);
     return context;
@@ -39,7 +39,7 @@ void HostContext::makeCurrent() {
 }
 
 postfx::gl::GetProcAddress HostContext::procAddress() const {
-  return osmesa_ ? postfx::gl::OsmesaContext::procAddress() : &glfwProcAddress;
+  return osmesa_ ? postfx::support::OsmesaContext::procAddress() : &glfwProcAddress;
 }
 
 void HostContext::framebufferSize(int& width, int& height) const {

@@ -1,5 +1,5 @@
 // The GL context the demo's GL host renders on: either a headless OSMesa 4.5
-// core context (postfx::gl::OsmesaContext) or the context of the GLFW window
+// core context (postfx::support::OsmesaContext) or the context of the GLFW window
 // the application created (it must be a 4.5 core context; the window should
 // be sRGB-capable so presenting encodes linear output, see gl_backend.cpp).
 //
@@ -12,6 +12,7 @@
 
 #include "postfx/error.hpp"
 #include "postfx/gl/gl_device.hpp"
+#include "postfx/support/osmesa_context.hpp"
 
 struct GLFWwindow;
 
@@ -36,7 +37,7 @@ class HostContext {
 
  private:
   HostContext() = default;
-  std::unique_ptr<postfx::gl::OsmesaContext> osmesa_;
+  std::unique_ptr<postfx::support::OsmesaContext> osmesa_;
   GLFWwindow* window_ = nullptr;
 };
 

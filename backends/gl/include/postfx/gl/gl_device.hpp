@@ -47,8 +47,10 @@
 //   real release until queued work is done). draw() allocates nothing on the
 //   host heap once a target's framebuffer exists (created at its first draw).
 //   submit() is glFlush; download() waits implicitly (glGetTextureImage).
-// - OsmesaContext (end of this header): a headless 4.5 core context for
-//   tests/CI; the only part of the backend that uses libOSMesa.
+// - No context of its own and no libOSMesa: the host brings the context. A
+//   headless one for tools, tests and CI is postfx::support::OsmesaContext
+//   (support/include/postfx/support/osmesa_context.hpp, library
+//   postfx::gl_osmesa).
 #pragma once
 
 #include <cstdint>
@@ -61,7 +63,7 @@
 namespace postfx::gl {
 
 // The host's loader (glfwGetProcAddress, eglGetProcAddress,
-// OsmesaContext::procAddress(), ...).
+// support::OsmesaContext::procAddress(), ...).
 using GetProcAddress = void* (*)(const char* name);
 
 // Auto: GL_ARB_gl_spirv when advertised, else SPIRV-Cross GLSL 450.
@@ -119,32 +121,5 @@ class GlDevice final : public postfx::Device {
 
 // Uses the GL context current on the calling thread.
 Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
-
-// Headless: an OSMesa (Mesa llvmpipe) 4.5 core-profile context for tests,
-// tools and CI, rendering into a small private buffer (postfx draws into its
-// own FBOs; the default framebuffer is never used). OSMesa's attribute list
-// has no context-flags entry, so the debug flag cannot be set; Mesa still
-// reports KHR_debug messages once DEBUG_OUTPUT is enabled, which GlDevice
-// does for DeviceOptions::captureDebugOutput.
-class OsmesaContext {
- public:
-  // Creates the context and makes it current on the calling thread.
-  static Result<std::unique_ptr<OsmesaContext>> create();
-  // Releases it from the calling thread if current there, then destroys it.
-  ~OsmesaContext();
-  OsmesaContext(const OsmesaContext&) = delete;
-  OsmesaContext& operator=(const OsmesaContext&) = delete;
-
-  // Make this context current on the calling thread. (Cannot fail once
-  // create() succeeded: same context, same buffer.)
-  void makeCurrent();
-  // OSMesaGetProcAddress in the GetProcAddress shape (a plain function).
-  static GetProcAddress procAddress();
-
- private:
-  OsmesaContext() = default;
-  void* context_ = nullptr;        // the OSMesaContext, kept opaque here
-  std::vector<uint32_t> buffer_;   // the 4x4 RGBA buffer OSMesaMakeCurrent needs
-};
 
 }  // namespace postfx::gl
