@@ -2,6 +2,16 @@
 # registry, the chain, and the shader compiler (glslang → SPIR-V). It never
 # sees a GL or Vulkan header; the test core_isolation lists every header that
 # core's sources pull in and fails on any graphics-API header.
+#
+# Two include folders:
+#   include/   the host API (chain, registry, device, plan, params, error,
+#              format, image, colour, the null device and the checks a Device
+#              implementation shares): installed, what postfx::core exports;
+#   internal/  the compiler, the shader cache, file stamps, effect
+#              descriptions and compiled/linked passes, generators, the
+#              registry's internals: never installed; the core's own sources,
+#              the build-time shader tool and the tests reach it through
+#              postfx::core_internal.
 
 # Everything but the embedded built-in effects. The build-time shader tool
 # (shaders_src/) links this too, so built-ins and user effects go through one
@@ -25,6 +35,7 @@ add_library(postfx_core_base STATIC
   src/effects/registry.cpp
   src/effects/shader_cache.cpp
   src/effects/shader_cache_file.cpp
+  src/effects/file_stamp.cpp
   src/chain/chain.cpp
   src/plan/effect_state.cpp
   src/plan/fusion.cpp
@@ -44,7 +55,7 @@ add_library(postfx_core_base STATIC
 )
 target_include_directories(postfx_core_base
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(postfx_core_base
   PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
           SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json)
@@ -70,5 +81,11 @@ add_custom_command(
 add_library(postfx_core STATIC src/builtins/builtin_registry.cpp)
 add_library(postfx::core ALIAS postfx_core)
 target_link_libraries(postfx_core PUBLIC postfx_core_base)
-target_include_directories(postfx_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(postfx_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 postfx_warnings(postfx_core)
+
+# The internal headers (see the top of this file), for code inside the
+# project only: the shader tool, the tests. Not installed.
+add_library(postfx_core_internal INTERFACE)
+add_library(postfx::core_internal ALIAS postfx_core_internal)
+target_include_directories(postfx_core_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)

@@ -4,7 +4,7 @@
 # Depfiles make edits to any included .hlsli rebuild what uses it.
 
 add_executable(postfx-shaderc tool/shaderc_main.cpp)
-target_link_libraries(postfx-shaderc PRIVATE postfx_core_base)
+target_link_libraries(postfx-shaderc PRIVATE postfx_core_base postfx::core_internal)
 postfx_warnings(postfx-shaderc)
 
 # The catalogue, in the order `postfx list` shows it.

@@ -4,7 +4,7 @@ add_library(postfx_support STATIC src/image_io.cpp src/radiance_hdr.cpp src/png1
             src/test_images.cpp src/effect_spec.cpp src/effect_spec_insert.cpp)
 add_library(postfx::support ALIAS postfx_support)
 target_include_directories(postfx_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(postfx_support PUBLIC postfx::core PRIVATE PkgConfig::STB)
+target_link_libraries(postfx_support PUBLIC postfx::core PRIVATE postfx::core_internal PkgConfig::STB)
 postfx_warnings(postfx_support)
 
 # postfx::gl_osmesa — the headless OSMesa GL 4.5 context (OsmesaContext), the

@@ -12,7 +12,7 @@ add_executable(postfx_unit_tests
   unit/registry_cache_test.cpp
   unit/chain_null_device_test.cpp
 )
-target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
+target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(postfx_unit_tests PRIVATE
   POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
@@ -48,12 +48,20 @@ endif()
 # --- core knows no graphics API ------------------------------------------------
 # Preprocesses every core source and public header with the include paths core
 # is built with and fails if any GL, Vulkan, EGL or OSMesa header is reached.
-file(GLOB_RECURSE core_files ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/*.hpp)
+file(GLOB_RECURSE core_files ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/*.hpp
+     ${PROJECT_SOURCE_DIR}/core/internal/*.hpp)
 add_test(NAME core_isolation
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross"
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/internal;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross"
     "-DFILES=${core_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
 set_tests_properties(core_isolation PROPERTIES LABELS "unit")
+# The host API stands alone: every public header preprocesses with only
+# core/include on the path (none reaches core/internal or core/src).
+file(GLOB core_public_headers ${PROJECT_SOURCE_DIR}/core/include/postfx/*.hpp)
+add_test(NAME core_public_headers
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include"
+    "-DFILES=${core_public_headers}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
+set_tests_properties(core_public_headers PROPERTIES LABELS "unit")
 
 # --- GPU tests: every backend, headless, debug layers on -----------------------
 if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
@@ -75,7 +83,7 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   target_compile_definitions(postfx_test_support PRIVATE
     POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
   target_link_libraries(postfx_test_support PUBLIC postfx::core postfx::gl postfx::vulkan postfx::support
-                        postfx::headless postfx::gl_osmesa GTest::gtest ${CMAKE_DL_LIBS})
+                        postfx::core_internal postfx::headless postfx::gl_osmesa GTest::gtest ${CMAKE_DL_LIBS})
   postfx_warnings(postfx_test_support)
 
   add_executable(postfx_gpu_tests

@@ -3,6 +3,7 @@
 // only).
 #include <algorithm>
 
+#include "postfx/effect.hpp"  // EffectDefinition (internal)
 #include "postfx/support/effect_spec.hpp"
 
 namespace postfx::support {

@@ -14,6 +14,27 @@
 //   or the input's size/format changes.
 // - apply() after the first frame with an unchanged plan allocates no host
 //   memory and compiles nothing.
+//
+// Threading and lifetime:
+// - The chain keeps references to the Device and the Registry it was made
+//   with: both must outlive it (its destructor releases its textures and
+//   pipelines through the device).
+// - Not thread-safe. All calls on a chain, on its registry and on its device
+//   come from one thread at a time (GL: a thread where the device's context
+//   is current). Chains sharing no device and no registry may run on
+//   different threads.
+// - insert() creates pipelines and lookup textures on the device, plan()
+//   creates nothing, apply() draws and submits. insert(), reloadChanged()
+//   and planning (plan(), or an apply() that replans: fused passes go
+//   through the registry's disk cache) may touch the file system; an apply()
+//   with an unchanged plan never does.
+// - apply() ends with Device::submit(). On a device with its own queue
+//   (headless Vulkan, GL) the output is complete when it returns. Inside a
+//   Vulkan host frame (VulkanDevice::beginFrame(cmd) ... endFrame()) it only
+//   records into the host's command buffer: the output is complete when the
+//   host's submission of that buffer is, readbacks are refused, and repeated
+//   passes run their bound with no change checks (IterationReport::checkEvery
+//   0, Device::readsBackWithinFrame()).
 #pragma once
 
 #include <cstdint>
@@ -37,11 +58,7 @@ struct Program;
 class FusionCache;
 class Executor;
 
-struct EffectHandle {
-  uint32_t id = 0;
-  explicit operator bool() const { return id != 0; }
-  friend bool operator==(EffectHandle a, EffectHandle b) { return a.id == b.id; }
-};
+using EffectHandle = Handle<struct EffectTag>;  // device.hpp
 
 // Where insert() puts an effect.
 struct Position {

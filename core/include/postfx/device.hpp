@@ -17,6 +17,11 @@
 //   recorded-but-unsubmitted work is allowed: the backend defers the release.
 // - Nothing here allocates on the host heap in steady state once the textures
 //   and pipelines exist (draw/submit reuse what earlier frames created).
+// - Threading: a device is not thread-safe; one thread at a time calls it
+//   (GL: a thread where its context is current). Devices are independent: no
+//   global state, so several may live on different threads.
+// - Lifetime: a device must outlive every chain made on it (a chain destroys
+//   its textures and pipelines through it) and every handle it returned.
 #pragma once
 
 #include <cstdint>
@@ -29,16 +34,16 @@
 
 namespace postfx {
 
-struct TextureHandle {
+// A plain id naming an object of kind Tag (a texture, a pipeline, a chain's
+// effect); 0 is "none". Handles of different kinds do not convert.
+template <typename Tag>
+struct Handle {
   uint32_t id = 0;
   explicit operator bool() const { return id != 0; }
-  friend bool operator==(TextureHandle a, TextureHandle b) { return a.id == b.id; }
+  friend bool operator==(Handle a, Handle b) { return a.id == b.id; }
 };
-struct PipelineHandle {
-  uint32_t id = 0;
-  explicit operator bool() const { return id != 0; }
-  friend bool operator==(PipelineHandle a, PipelineHandle b) { return a.id == b.id; }
-};
+using TextureHandle = Handle<struct TextureTag>;
+using PipelineHandle = Handle<struct PipelineTag>;
 
 struct TextureDesc {
   uint32_t width = 0;   // >= 1

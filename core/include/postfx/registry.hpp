@@ -1,9 +1,14 @@
 // The effects a chain can insert, by name: the built-ins (embedded at build
-// time) and effect files (.pfx) found on a search path. Not thread-safe.
+// time) and effect files (.pfx) found on a search path.
+//
+// Threading and lifetime: not thread-safe; one thread at a time may use a
+// registry and every chain made with it (chains call into it on insert,
+// reload and planning). A registry must outlive every chain made with it
+// and every definition it returned is kept alive by its shared_ptr.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -11,10 +16,14 @@
 #include <string_view>
 #include <vector>
 
-#include "postfx/effect.hpp"
-#include "postfx/shader_cache.hpp"
+#include "postfx/error.hpp"
+#include "postfx/params.hpp"
 
 namespace postfx {
+
+// An effect ready to instantiate: its description and compiled, linked
+// passes (core/internal/postfx/effect.hpp; opaque to hosts).
+struct EffectDefinition;
 
 // A built-in effect as embedded by the build: its description text and one
 // precompiled SPIR-V module per pass, in pass order.
@@ -25,19 +34,18 @@ struct BuiltinEffect {
   std::vector<std::string_view> passSource;  // each pass's shader text (for fusion)
 };
 
-// Fragment shaders the chain runs itself rather than an effect: the change
-// detector of repeated passes (shaders_src/common/changed_pixels.hlsl).
-// Empty spans: repeated passes with check_every >= 1 cannot be planned.
-struct ChainShaders {
-  std::span<const uint32_t> countChanged;  // t0, t1 → per 8×8 block, pixels that differ
-  std::span<const uint32_t> sumBlocks;     // t0 → per 8×8 block, sum of .r
-};
-
 struct EffectSummary {
   std::string name;
   std::string description;
   std::string origin;             // "built-in" or the effect file's path
   std::vector<ParamDesc> params;
+};
+
+// What a registry's shader cache did (memory, disk, compiles).
+struct ShaderCacheStats {
+  uint64_t memoryHits = 0;
+  uint64_t diskHits = 0;
+  uint64_t compilations = 0;  // calls into the compiler (failed ones too)
 };
 
 class Registry {
@@ -49,6 +57,9 @@ class Registry {
   Registry(std::span<const uint32_t> vertexSpirv, std::span<const uint32_t> positionOnlySpirv);
   // The built-in catalogue, no search path.
   static Registry withBuiltins();
+  ~Registry();
+  Registry(Registry&&) noexcept;
+  Registry& operator=(Registry&&) noexcept;
 
   void addBuiltin(BuiltinEffect effect);
   // Folders searched, in order, for "<name>.pfx" after the built-ins.
@@ -81,40 +92,24 @@ class Registry {
   // Also keep compiled shaders in `dir` (created when first written), one
   // file per shader, so another Registry or process using the same folder
   // compiles nothing it has seen. Without it the cache is in memory only.
-  void setDiskCache(std::filesystem::path dir) { shaders_.setDiskDirectory(std::move(dir)); }
+  void setDiskCache(std::filesystem::path dir);
   // Memory hits, disk hits and compilations of this registry's shader cache.
-  const ShaderCache::Stats& compileStats() const { return shaders_.stats(); }
-  // A shader compiled through this registry's cache (memory, then disk), as
-  // effect shaders are; the chain compiles its fused passes this way.
-  Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOptions& options = {});
-
-  void setChainShaders(ChainShaders shaders) { chainShaders_ = shaders; }
-  const ChainShaders& chainShaders() const { return chainShaders_; }
-
-  // The full-screen vertex shader for a pass (see the constructor).
-  std::span<const uint32_t> vertexShader(bool writesTexcoord) const {
-    return writesTexcoord ? vertexSpirv_ : positionOnlySpirv_;
-  }
+  const ShaderCacheStats& compileStats() const;
 
  private:
   Result<std::shared_ptr<const EffectDefinition>> loadBuiltin(const BuiltinEffect& builtin);
   Result<std::shared_ptr<const EffectDefinition>> loadFile(const std::filesystem::path& path);
   Result<std::shared_ptr<const EffectDefinition>> compileFile(const std::filesystem::path& path);
 
-  std::span<const uint32_t> vertexSpirv_;
-  std::span<const uint32_t> positionOnlySpirv_;
-  ChainShaders chainShaders_;
+  // The shader cache, cached definitions, the vertex shaders and the chain's
+  // own shaders (core/internal/postfx/registry_internals.hpp), and what only
+  // the chain reaches through them.
+  struct Internals;
+  friend struct RegistryAccess;
+
   std::vector<BuiltinEffect> builtins_;
   std::vector<std::filesystem::path> searchPath_;
-  // Per resolved effect file (or "<built-in>/name.pfx"): the definition and
-  // the stamps it is validated against (refreshed after a touch, unlike the
-  // definition's own copy).
-  struct CachedDefinition {
-    std::shared_ptr<const EffectDefinition> definition;
-    std::vector<FileStamp> stamps;
-  };
-  std::map<std::string, CachedDefinition> cache_;
-  ShaderCache shaders_;
+  std::unique_ptr<Internals> in_;
 };
 
 }  // namespace postfx

@@ -5,6 +5,7 @@
 
 #include "chain/effect_instance.hpp"
 #include "plan/planner.hpp"
+#include "postfx/registry_internals.hpp"
 #include "run/executor.hpp"
 
 namespace postfx {
@@ -202,11 +203,11 @@ Result<const Program*> Chain::programFor(const TextureDesc& input) {
   if (program_ && sameDesc(program_->input, input)) return program_.get();
   std::vector<EffectState> states;
   for (const auto& e : effects_) states.push_back(e->state());
-  ChainSnapshot snapshot{states, options_, !registry_.chainShaders().countChanged.empty(), 0};
+  ChainSnapshot snapshot{states, options_, !RegistryAccess::chainShaders(registry_).countChanged.empty(), 0};
   // Fused passes compile through the registry's shader cache.
   const ShaderCompiler compile = [this](const ShaderSource& source, const CompileOptions& options) {
     const size_t before = registry_.compileStats().compilations;
-    auto compiled = registry_.compileShader(source, options);
+    auto compiled = RegistryAccess::compileShader(registry_, source, options);
     compilations_ += uint32_t(registry_.compileStats().compilations - before);
     return compiled;
   };

@@ -1,5 +1,7 @@
 #include "postfx/registry.hpp"
 
+#include "postfx/registry_internals.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -23,7 +25,16 @@ bool looksLikePath(std::string_view s) {
 }  // namespace
 
 Registry::Registry(std::span<const uint32_t> vertexSpirv, std::span<const uint32_t> positionOnlySpirv)
-    : vertexSpirv_(vertexSpirv), positionOnlySpirv_(positionOnlySpirv) {}
+    : in_(std::make_unique<Internals>()) {
+  in_->vertexSpirv = vertexSpirv;
+  in_->positionOnlySpirv = positionOnlySpirv;
+}
+Registry::~Registry() = default;
+Registry::Registry(Registry&&) noexcept = default;
+Registry& Registry::operator=(Registry&&) noexcept = default;
+
+void Registry::setDiskCache(fs::path dir) { in_->shaders.setDiskDirectory(std::move(dir)); }
+const ShaderCacheStats& Registry::compileStats() const { return in_->shaders.stats(); }
 
 void Registry::addBuiltin(BuiltinEffect effect) { builtins_.push_back(std::move(effect)); }
 
@@ -83,7 +94,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::load(std::string_view 
 
 Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const BuiltinEffect& b) {
   const std::string path = "<built-in>/" + std::string(b.name) + kEffectFileExtension;
-  if (auto it = cache_.find(path); it != cache_.end()) return it->second.definition;
+  if (auto it = in_->cache.find(path); it != in_->cache.end()) return it->second.definition;
   auto desc = parseEffectDescription(path, std::string(b.descriptionJson));
   if (!desc) return desc.error();
   if (desc->passes.size() != b.passSpirv.size())
@@ -101,7 +112,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const Buil
     shaders.push_back(std::move(s));
   }
   auto def = linkEffect(std::move(*desc), std::move(shaders));
-  if (def) cache_[path] = {*def, {}};
+  if (def) in_->cache[path] = {*def, {}};
   return def;
 }
 
@@ -109,13 +120,13 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::loadBuiltin(const Buil
 // fresh one (which replaces it in the cache when it loads).
 Result<std::shared_ptr<const EffectDefinition>> Registry::loadFile(const fs::path& path) {
   const std::string key = fs::weakly_canonical(path).string();
-  if (auto it = cache_.find(key); it != cache_.end()) {
+  if (auto it = in_->cache.find(key); it != in_->cache.end()) {
     bool unchanged = true;
     for (FileStamp& stamp : it->second.stamps) unchanged = unchanged && fileUnchanged(stamp);
     if (unchanged) return it->second.definition;
   }
   auto def = compileFile(path);
-  if (def) cache_[key] = {*def, (*def)->stamps};
+  if (def) in_->cache[key] = {*def, (*def)->stamps};
   return def;
 }
 
@@ -141,7 +152,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
                        "pass '" + pass.name + "': shader '" + shaderPath.string() + "' does not exist", pass.where);
     addStamp(std::move(source->stamp));
     ShaderSource src{shaderPath.string(), std::move(source->text), pass.language, ShaderStage::Fragment, pass.entry};
-    auto compiled = shaders_.compile(src);
+    auto compiled = in_->shaders.compile(src);
     if (!compiled) return compiled.error();
     for (FileStamp& s : compiled->includeStamps) addStamp(std::move(s));
     shaders.push_back(std::move(compiled->shader));
@@ -162,7 +173,7 @@ Result<std::optional<std::shared_ptr<const EffectDefinition>>> Registry::reloadI
   // `current` (so touches are remembered), else against the definition's.
   std::vector<FileStamp> local;
   std::vector<FileStamp>* stamps = nullptr;
-  for (auto& [key, cached] : cache_)
+  for (auto& [key, cached] : in_->cache)
     if (cached.definition.get() == &current) stamps = &cached.stamps;
   if (!stamps) stamps = &(local = current.stamps);
   bool unchanged = true;
@@ -174,8 +185,9 @@ Result<std::optional<std::shared_ptr<const EffectDefinition>>> Registry::reloadI
   return Reloaded{std::move(*def)};
 }
 
-Result<CompiledShader> Registry::compileShader(const ShaderSource& source, const CompileOptions& options) {
-  auto compiled = shaders_.compile(source, options);
+Result<CompiledShader> RegistryAccess::compileShader(Registry& registry, const ShaderSource& source,
+                                                    const CompileOptions& options) {
+  auto compiled = registry.in_->shaders.compile(source, options);
   if (!compiled) return compiled.error();
   return std::move(compiled->shader);
 }

@@ -1,5 +1,5 @@
-// ShaderCache: lookup, include replay, compile-and-store, disk files; file
-// stamps. See shader_cache.hpp for the contracts; the disk encoding is in
+// ShaderCache: lookup, include replay, compile-and-store, disk files. See
+// shader_cache.hpp for the contracts; the disk encoding is in
 // shader_cache_file.cpp.
 #include "postfx/shader_cache.hpp"
 
@@ -16,38 +16,7 @@
 namespace postfx {
 namespace fs = std::filesystem;
 
-uint64_t fnv1a64(std::string_view bytes, uint64_t seed) {
-  uint64_t h = seed;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
-
 namespace {
-
-// File size and mtime, without reading. nullopt: not a readable regular file.
-std::optional<FileStamp> statFile(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return std::nullopt;
-  FileStamp s;
-  s.path = path.string();
-  s.mtime = fs::last_write_time(path, ec);
-  if (ec) return std::nullopt;
-  s.size = fs::file_size(path, ec);
-  if (ec) return std::nullopt;
-  return s;
-}
-
-std::optional<std::string> readAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return text.str();
-}
 
 // Hashes a length-prefixed field, so ("ab","c") and ("a","bc") differ.
 uint64_t mix(uint64_t h, std::string_view field) {
@@ -100,26 +69,6 @@ uint32_t includerIndex(const std::string& includer, const ShaderSource& source, 
 }
 
 }  // namespace
-
-std::optional<StampedText> readStamped(const fs::path& path) {
-  auto stamp = statFile(path);
-  if (!stamp) return std::nullopt;
-  auto text = readAll(path);
-  if (!text) return std::nullopt;
-  stamp->contentHash = fnv1a64(*text);
-  return StampedText{std::move(*stamp), std::move(*text)};
-}
-
-bool fileUnchanged(FileStamp& stamp) {
-  auto now = statFile(stamp.path);
-  if (!now) return false;
-  if (now->mtime == stamp.mtime && now->size == stamp.size) return true;
-  auto text = readAll(stamp.path);
-  if (!text || fnv1a64(*text) != stamp.contentHash) return false;
-  stamp.mtime = now->mtime;  // a touch: remember, so the next check is one stat again
-  stamp.size = now->size;
-  return true;
-}
 
 const std::string& ShaderCache::compilerVersion() {
   static const std::string version = [] {
@@ -205,7 +154,7 @@ Result<ShaderCache::Compiled> ShaderCache::compile(const ShaderSource& source, c
 
 std::optional<ShaderCache::Entry> ShaderCache::readDisk(uint64_t key) const {
   if (diskDir_.empty()) return std::nullopt;
-  auto bytes = readAll(diskPath(key));
+  auto bytes = readWholeFile(diskPath(key));
   if (!bytes) return std::nullopt;
   return decodeEntry(key, *bytes);
 }

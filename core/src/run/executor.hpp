@@ -17,7 +17,7 @@
 
 #include "chain/effect_instance.hpp"
 #include "plan/program.hpp"
-#include "postfx/registry.hpp"
+#include "postfx/registry_internals.hpp"
 #include "run/target_pool.hpp"
 
 namespace postfx {

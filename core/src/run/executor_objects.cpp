@@ -54,7 +54,7 @@ Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIn
   if (slot) return slot;
   const CompiledPass& cp = inst.def->passes[passIndex];
   PipelineDesc desc;
-  desc.vertexSpirv = registry_.vertexShader(cp.reflection.readsTexcoord);
+  desc.vertexSpirv = RegistryAccess::vertexShader(registry_, cp.reflection.readsTexcoord);
   desc.fragmentSpirv = cp.spirv;
   desc.fragmentEntry = cp.desc.entry;
   desc.textureCount = uint32_t(cp.desc.inputs.size());

@@ -14,7 +14,7 @@ Result<PipelineHandle> Executor::fusedPipeline(const std::shared_ptr<const Fused
   PipelineHandle& slot = it->pipelines[size_t(format)];
   if (slot) return slot;
   PipelineDesc desc;
-  desc.vertexSpirv = registry_.vertexShader(shader->shader.reflection.readsTexcoord);
+  desc.vertexSpirv = RegistryAccess::vertexShader(registry_, shader->shader.reflection.readsTexcoord);
   desc.fragmentSpirv = shader->shader.spirv;
   desc.textureCount = textureCount;
   desc.uniformBytes = shader->shader.reflection.uniformBytes;
@@ -63,12 +63,12 @@ Status Executor::realiseDetector(const Program& program) {
   const bool detects = std::any_of(program.passes.begin(), program.passes.end(),
                                    [](const ExecPass& ep) { return ep.checkEvery > 0; });
   if (!detects || countChangedPipeline_) return okStatus();
-  const ChainShaders& shaders = registry_.chainShaders();
+  const ChainShaders& shaders = RegistryAccess::chainShaders(registry_);
   for (auto [spirv, textures, slot, name] :
        {std::tuple{shaders.countChanged, 2u, &countChangedPipeline_, "changed_pixels.count"},
         std::tuple{shaders.sumBlocks, 1u, &sumBlocksPipeline_, "changed_pixels.sum"}}) {
     PipelineDesc desc;
-    desc.vertexSpirv = registry_.vertexShader(false);
+    desc.vertexSpirv = RegistryAccess::vertexShader(registry_, false);
     desc.fragmentSpirv = spirv;
     desc.fragmentEntry = textures == 2 ? "count" : "sum";
     desc.textureCount = textures;

@@ -1,5 +1,5 @@
 // A content-keyed cache of compiled shaders (compileShader's results), in
-// memory and optionally on disk, plus the file stamps used to notice edits.
+// memory and optionally on disk (file stamps: file_stamp.hpp).
 // Not thread-safe (like the Registry that owns one).
 //
 // Keying, in two steps because the included texts are known only after a
@@ -32,33 +32,14 @@
 
 #include "postfx/compiler.hpp"
 #include "postfx/effect.hpp"
+#include "postfx/file_stamp.hpp"
+#include "postfx/registry.hpp"
 
 namespace postfx {
 
-inline constexpr uint64_t kFnv1a64Offset = 0xcbf29ce484222325ull;
-// FNV-1a, 64 bits. Not cryptographic: detects edits and corruption, not attacks.
-uint64_t fnv1a64(std::string_view bytes, uint64_t seed = kFnv1a64Offset);
-
-// Stat, then read (in that order, so an edit racing the read leaves a stamp
-// older than the content and is noticed next time). nullopt: unreadable.
-struct StampedText {
-  FileStamp stamp;
-  std::string text;
-};
-std::optional<StampedText> readStamped(const std::filesystem::path& path);
-
-// True if the file still has the content `stamp` recorded. Cheap when its
-// mtime and size are unchanged (one stat); otherwise the content is hashed,
-// and if it is the same (a touch), `stamp` takes the new mtime/size.
-bool fileUnchanged(FileStamp& stamp);
-
 class ShaderCache {
  public:
-  struct Stats {
-    uint64_t memoryHits = 0;
-    uint64_t diskHits = 0;
-    uint64_t compilations = 0;  // calls into compileShader (failed ones too)
-  };
+  using Stats = ShaderCacheStats;  // memory hits, disk hits, compilations (registry.hpp)
   // A compiled shader and the stamps of the include files it read from disk
   // (built-in postfx/ headers have none: they change only with the library).
   struct Compiled {

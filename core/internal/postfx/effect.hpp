@@ -14,7 +14,9 @@
 #include "postfx/compiler.hpp"
 #include "postfx/device.hpp"
 #include "postfx/error.hpp"
+#include "postfx/file_stamp.hpp"
 #include "postfx/params.hpp"
+#include "postfx/registry.hpp"
 
 namespace postfx {
 
@@ -167,15 +169,6 @@ struct CompiledPass {
   std::vector<UniformSlot> paramSlots;     // indexed like EffectDescription::params
   std::vector<UniformSlot> reservedSlots;  // indexed like kReservedUniforms
   std::vector<InputSource> inputSources;   // per input, resolved from the description
-};
-
-// A file as it was when an effect was loaded from it (Registry::reloadIfChanged):
-// mtime and size for a cheap first check, the FNV-1a-64 of the content to decide.
-struct FileStamp {
-  std::string path;
-  std::filesystem::file_time_type mtime{};
-  std::uintmax_t size = 0;
-  uint64_t contentHash = 0;
 };
 
 // An effect ready to instantiate: its description, its passes compiled and
