@@ -1,5 +1,9 @@
-// The chain's plan on every backend: fusion, culling, scene inputs, size
-// rules, pooled and shared targets, and that a second frame creates nothing.
+// The chain's plans on every backend, the pixel side: a fused pass renders
+// what the unfused passes do, "previous" inputs read the previous frame, and
+// plans with odd sizes, skipped passes and scene inputs run. What the plans
+// are (culling, fusion, sizes, pooling, inputs, what exists after insert and
+// remove, a second frame creating nothing) is checked without pixels on the
+// null device: tests/unit/plan_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,18 +60,13 @@ TEST_P(PlanTest, SepiaAndMonochromeFuseIntoOnePass) {
   const Plan p = planOf(fused, k64);
   ASSERT_EQ(p.passes.size(), 1u);
   EXPECT_EQ(p.passes[0].label, "fused(sepia+monochrome)");
-  EXPECT_EQ(p.fusedPasses, 1u);
-  EXPECT_TRUE(p.targets.empty()) << "no intermediate target";
 
   ChainOptions apart;
   apart.fuse = false;
   Chain unfused(device(), testRegistry(), apart);
   ASSERT_TRUE(unfused.insert("sepia").ok());
   ASSERT_TRUE(unfused.insert("monochrome").ok());
-  const Plan q = planOf(unfused, k64);
-  EXPECT_EQ(q.passes.size(), 2u);
-  EXPECT_EQ(q.targets.size(), 1u);
-  EXPECT_EQ(q.targetBytes, 64u * 48 * 8) << "one rgba16f intermediate";
+  ASSERT_EQ(planOf(unfused, k64).passes.size(), 2u);
 
   // Fused equals apart up to the fp16 intermediate it skips.
   for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F}) {
@@ -86,129 +85,44 @@ TEST_P(PlanTest, SepiaAndMonochromeFuseIntoOnePass) {
   }
 }
 
-TEST_P(PlanTest, DisabledAndIdentityEffectsAreCulled) {
-  Chain chain(device(), testRegistry());
-  auto blur = chain.insert("gaussian_blur", {{"sigma", 0.0}});
-  auto sepia = chain.insert("sepia");
-  ASSERT_TRUE(blur.ok() && sepia.ok());
-  Plan p = planOf(chain, k64);
-  ASSERT_EQ(p.passes.size(), 1u);
-  EXPECT_EQ(p.passes[0].label, "sepia.main");
-  ASSERT_EQ(p.culled.size(), 1u);
-  EXPECT_NE(p.culled[0].why.find("identity"), std::string::npos);
-  ASSERT_TRUE(chain.setParam(*blur, "sigma", 2.0).ok());
-  p = planOf(chain, k64);
-  EXPECT_EQ(p.passes.size(), 3u) << "blur's two passes are back";
-  ASSERT_TRUE(chain.setEnabled(*sepia, false).ok());
-  p = planOf(chain, k64);
-  EXPECT_EQ(p.passes.size(), 2u);
-  EXPECT_TRUE(std::any_of(p.culled.begin(), p.culled.end(),
-                          [](const PlanCulled& c) { return c.what == "sepia" && c.why == "disabled"; }));
-  ASSERT_TRUE(chain.setEnabled(*blur, false).ok());
-  p = planOf(chain, k64);
-  EXPECT_TRUE(p.passes.empty());
-  const Image in = encode(support::noise(64, 48), Format::RGBA8_UNORM);
-  const TextureHandle t = upload(in);
-  auto out = chain.apply({t});
-  ASSERT_TRUE(out.ok());
-  EXPECT_EQ(*out, t) << "a fully culled chain returns its input";
-  device().destroyTexture(t);
-}
+// Odd sizes (ceil rounding down to 1 pixel wide), skipped passes and a scene
+// buffer, drawn by the backend (its validation layer / KHR_debug watching).
+TEST_P(PlanTest, PlansWithOddSizesSkippedPassesAndSceneInputsRun) {
+  const TextureHandle odd = upload(encode(support::gradient(3, 517), Format::RGBA8_UNORM));
+  auto expectOutputSize = [&](Chain& chain, const FrameInputs& frame, uint32_t w, uint32_t h) {
+    auto out = chain.apply(frame);
+    ASSERT_TRUE(out.ok()) << out.error().describe();
+    auto desc = device().describe(*out);
+    ASSERT_TRUE(desc.ok());
+    EXPECT_EQ(desc->width, w);
+    EXPECT_EQ(desc->height, h);
+  };
+  Chain boxes(device(), testRegistry());
+  ASSERT_TRUE(boxes.insert("half_box").ok());
+  ASSERT_EQ(planOf(boxes, {3, 517, Format::RGBA8_UNORM}).passes.size(), 2u);
+  expectOutputSize(boxes, {odd}, 3, 517);
 
-TEST_P(PlanTest, UnreadPassesAreCulledAndSizesFollowTheRules) {
-  Chain chain(device(), testRegistry());
-  ASSERT_TRUE(chain.insert("half_box").ok());
-  const Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
-  ASSERT_EQ(p.passes.size(), 2u);
-  EXPECT_EQ(p.culled.at(0).what, "half_box.debug");
-  EXPECT_EQ(p.passes[0].output.width, 2u) << "ceil(3 / 2)";
-  EXPECT_EQ(p.passes[0].output.height, 259u) << "ceil(517 / 2)";
-  EXPECT_EQ(p.passes[1].output.width, 3u);
-  EXPECT_EQ(p.passes[1].output.height, 517u);
-  const TextureHandle t = upload(encode(support::gradient(3, 517), Format::RGBA8_UNORM));
-  auto out = chain.apply({t});
-  ASSERT_TRUE(out.ok()) << out.error().describe();
-  device().destroyTexture(t);
-}
-
-TEST_P(PlanTest, SceneInputsAreRequestedOnlyWhenRead) {
-  Chain colourOnly(device(), testRegistry());
-  ASSERT_TRUE(colourOnly.insert("sepia").ok());
-  ASSERT_TRUE(colourOnly.insert("gaussian_blur").ok());
-  Plan p = planOf(colourOnly, k64);
-  EXPECT_FALSE(p.inputs.depth || p.inputs.normals || p.inputs.velocity || p.inputs.time);
+  Chain blurred(device(), testRegistry());
+  auto blur = blurred.insert("gaussian_blur");
+  ASSERT_TRUE(blur.ok());
+  expectOutputSize(blurred, {odd}, 3, 517);
+  ASSERT_TRUE(blurred.setParam(*blur, "downsample", std::string("4")).ok());
+  ASSERT_EQ(planOf(blurred, {3, 517, Format::RGBA8_UNORM}).passes.size(), 4u);
+  expectOutputSize(blurred, {odd}, 3, 517);
 
   Chain scene(device(), testRegistry());
   ASSERT_TRUE(scene.insert("depth_probe").ok());
   ASSERT_TRUE(scene.insert("animated").ok());
-  p = planOf(scene, k64);
-  EXPECT_TRUE(p.inputs.depth);
-  EXPECT_FALSE(p.inputs.velocity);
-  EXPECT_TRUE(p.inputs.time);
   const TextureHandle t = upload(encode(support::noise(64, 48), Format::RGBA8_UNORM));
-  auto missing = scene.apply({t});
-  ASSERT_FALSE(missing.ok());
-  std::cout << "  refused: " << missing.error().describe() << "\n";
-  EXPECT_NE(missing.error().message.find("scene:depth"), std::string::npos);
   Image half(64, 48, Format::RGBA8_UNORM);
   for (size_t i = 0; i < half.bytes.size(); ++i) half.bytes[i] = 128;
   const TextureHandle depth = upload(half);
   FrameInputs frame{t, 0.5, 0.0};
   frame.depth = depth;
-  auto out = scene.apply(frame);
-  ASSERT_TRUE(out.ok()) << out.error().describe();
+  expectOutputSize(scene, frame, 64, 48);
+  device().destroyTexture(odd);
   device().destroyTexture(t);
   device().destroyTexture(depth);
-}
-
-TEST_P(PlanTest, TargetsAreSharedWhenLifetimesDoNotOverlap) {
-  Chain chain(device(), testRegistry());
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.insert("gaussian_blur").ok());
-  const Plan p = planOf(chain, k64);
-  ASSERT_EQ(p.passes.size(), 6u);
-  // 5 transient values (3 rgba32f horizontals, 2 rgba16f verticals) in 2 targets.
-  EXPECT_EQ(p.targets.size(), 2u);
-  EXPECT_EQ(p.unsharedBytes, 64u * 48 * (3 * 16 + 2 * 8));
-  EXPECT_EQ(p.targetBytes, 64u * 48 * (16 + 8));
-  std::cout << "  three blurs: " << p.targetBytes << " B shared vs " << p.unsharedBytes << " B unshared\n";
-}
-
-TEST_P(PlanTest, RemovingAnEffectFreesItsTargetsAndPipelines) {
-  const TextureHandle t = upload(encode(support::noise(64, 48), Format::RGBA8_UNORM));
-  {
-    Chain chain(device(), testRegistry());
-    auto blur = chain.insert("gaussian_blur");
-    ASSERT_TRUE(chain.insert("sepia").ok());
-    ASSERT_TRUE(chain.apply({t}).ok());
-    const size_t withBlur = counting_->liveTextures.size();
-    const size_t pipelinesWithBlur = counting_->livePipelines.size();
-    ASSERT_TRUE(chain.remove(*blur).ok());
-    ASSERT_TRUE(chain.apply({t}).ok());
-    std::cout << "  live textures with blur " << withBlur << ", without " << counting_->liveTextures.size()
-              << "; pipelines " << pipelinesWithBlur << " → " << counting_->livePipelines.size() << "\n";
-    // Blur's two targets (rgba32f, rgba16f) and its taps lookup are gone.
-    EXPECT_EQ(counting_->liveTextures.size(), withBlur - 3);
-    EXPECT_LT(counting_->livePipelines.size(), pipelinesWithBlur);
-  }
-  EXPECT_EQ(counting_->liveTextures.size(), 1u) << "only the test's input is left";
-  EXPECT_TRUE(counting_->livePipelines.empty());
-  device().destroyTexture(t);
-}
-
-TEST_P(PlanTest, TheSecondFrameCreatesAndCompilesNothing) {
-  Chain chain(device(), testRegistry());
-  ASSERT_TRUE(chain.insert("sepia").ok());
-  ASSERT_TRUE(chain.insert("monochrome").ok());
-  ASSERT_TRUE(chain.insert("gaussian_blur").ok());
-  const TextureHandle t = upload(encode(support::noise(64, 48), Format::RGBA8_UNORM));
-  ASSERT_TRUE(chain.apply({t}).ok());
-  const Plan first = planOf(chain, k64);
-  const size_t textures = counting_->textureCreations, pipelines = counting_->pipelineCreations;
-  for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.apply({t, 0.1 * i, 0.1}).ok());
-  EXPECT_EQ(counting_->textureCreations, textures);
-  EXPECT_EQ(counting_->pipelineCreations, pipelines);
-  EXPECT_EQ(planOf(chain, k64).compilations, first.compilations);
-  device().destroyTexture(t);
 }
 
 TEST_P(PlanTest, FeedbackReadsThePreviousFrame) {
@@ -251,29 +165,6 @@ TEST_P(PlanTest, APassCanReadItsOwnPreviousOutput) {
     ASSERT_TRUE(out.ok()) << out.error().describe();
     EXPECT_EQ(read(*out).bytes[0], expected);
   }
-  device().destroyTexture(t);
-}
-
-TEST_P(PlanTest, SkippedPassesForwardTheirInputAndDividedSizesFollowTheParameter) {
-  Chain chain(device(), testRegistry());
-  auto blur = chain.insert("gaussian_blur");
-  ASSERT_TRUE(blur.ok());
-  Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
-  ASSERT_EQ(p.passes.size(), 2u) << "downsample 1: down and up skipped";
-  EXPECT_EQ(p.passes[1].output.width, 3u);
-  ASSERT_TRUE(chain.setParam(*blur, "downsample", std::string("4")).ok());
-  p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
-  ASSERT_EQ(p.passes.size(), 4u);
-  EXPECT_EQ(p.passes[0].label, "gaussian_blur.down");
-  EXPECT_EQ(p.passes[0].output.width, 1u) << "ceil(3 / 4)";
-  EXPECT_EQ(p.passes[0].output.height, 130u) << "ceil(517 / 4)";
-  EXPECT_EQ(p.passes[2].output.height, 130u) << "the blur runs at the reduced size";
-  EXPECT_EQ(p.passes[3].output.width, 3u);
-  EXPECT_EQ(p.passes[3].output.height, 517u);
-  EXPECT_EQ(p.passes[3].target, -1) << "up writes the chain output";
-  const TextureHandle t = upload(encode(support::gradient(3, 517), Format::RGBA8_UNORM));
-  auto out = chain.apply({t});
-  ASSERT_TRUE(out.ok()) << out.error().describe();
   device().destroyTexture(t);
 }
 

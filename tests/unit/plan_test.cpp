@@ -1,0 +1,219 @@
+// The chain's plan without pixels, on the null device (moved from the GPU
+// tests, which keep the pixel checks: tests/gpu/plan_test.cpp): fusion,
+// culling, scene inputs, size rules, pooled and shared targets, what is
+// freed on remove, and that a second frame creates and compiles nothing.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+#include <optional>
+
+#include "postfx/chain.hpp"
+#include "postfx/null_device.hpp"
+
+namespace postfx {
+namespace {
+
+Registry& testRegistry() {
+  static Registry r = [] {
+    Registry reg = Registry::withBuiltins();
+    reg.addSearchPath(POSTFX_TEST_EFFECTS_DIR);
+    return reg;
+  }();
+  return r;
+}
+
+class PlanOnNullDevice : public ::testing::Test {
+ protected:
+  Device& device() { return device_; }
+  TextureHandle upload(const TextureDesc& desc) {
+    auto t = device().createTexture(desc);
+    EXPECT_TRUE(t.ok());
+    return t.ok() ? *t : TextureHandle{};
+  }
+  Plan planOf(Chain& chain, const TextureDesc& desc) {
+    auto p = chain.plan(desc);
+    EXPECT_TRUE(p.ok()) << p.error().describe();
+    if (!p.ok()) return {};
+    std::cout << "  plan: " << p->describe();
+    return *p;
+  }
+
+  NullDevice device_;
+};
+
+const TextureDesc k64{64, 48, Format::RGBA8_UNORM};
+
+TEST_F(PlanOnNullDevice, SepiaAndMonochromeFuseIntoOnePass) {
+  Chain fused(device(), testRegistry());
+  ASSERT_TRUE(fused.insert("sepia").ok());
+  ASSERT_TRUE(fused.insert("monochrome").ok());
+  const Plan p = planOf(fused, k64);
+  ASSERT_EQ(p.passes.size(), 1u);
+  EXPECT_EQ(p.passes[0].label, "fused(sepia+monochrome)");
+  EXPECT_EQ(p.fusedPasses, 1u);
+  EXPECT_TRUE(p.targets.empty()) << "no intermediate target";
+
+  ChainOptions apart;
+  apart.fuse = false;
+  Chain unfused(device(), testRegistry(), apart);
+  ASSERT_TRUE(unfused.insert("sepia").ok());
+  ASSERT_TRUE(unfused.insert("monochrome").ok());
+  const Plan q = planOf(unfused, k64);
+  EXPECT_EQ(q.passes.size(), 2u);
+  EXPECT_EQ(q.targets.size(), 1u);
+  EXPECT_EQ(q.targetBytes, 64u * 48 * 8) << "one rgba16f intermediate";
+  EXPECT_EQ(q.fusedPasses, 0u);
+}
+
+TEST_F(PlanOnNullDevice, DisabledAndIdentityEffectsAreCulled) {
+  Chain chain(device(), testRegistry());
+  auto blur = chain.insert("gaussian_blur", {{"sigma", 0.0}});
+  auto sepia = chain.insert("sepia");
+  ASSERT_TRUE(blur.ok() && sepia.ok());
+  Plan p = planOf(chain, k64);
+  ASSERT_EQ(p.passes.size(), 1u);
+  EXPECT_EQ(p.passes[0].label, "sepia.main");
+  ASSERT_EQ(p.culled.size(), 1u);
+  EXPECT_NE(p.culled[0].why.find("identity"), std::string::npos);
+  ASSERT_TRUE(chain.setParam(*blur, "sigma", 2.0).ok());
+  p = planOf(chain, k64);
+  EXPECT_EQ(p.passes.size(), 3u) << "blur's two passes are back";
+  ASSERT_TRUE(chain.setEnabled(*sepia, false).ok());
+  p = planOf(chain, k64);
+  EXPECT_EQ(p.passes.size(), 2u);
+  EXPECT_TRUE(std::any_of(p.culled.begin(), p.culled.end(),
+                          [](const PlanCulled& c) { return c.what == "sepia" && c.why == "disabled"; }));
+  ASSERT_TRUE(chain.setEnabled(*blur, false).ok());
+  p = planOf(chain, k64);
+  EXPECT_TRUE(p.passes.empty());
+  const TextureHandle t = upload(k64);
+  auto out = chain.apply({t});
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(*out, t) << "a fully culled chain returns its input";
+  device().destroyTexture(t);
+}
+
+TEST_F(PlanOnNullDevice, UnreadPassesAreCulledAndSizesFollowTheRules) {
+  Chain chain(device(), testRegistry());
+  ASSERT_TRUE(chain.insert("half_box").ok());
+  const Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 2u);
+  EXPECT_EQ(p.culled.at(0).what, "half_box.debug");
+  EXPECT_EQ(p.passes[0].output.width, 2u) << "ceil(3 / 2)";
+  EXPECT_EQ(p.passes[0].output.height, 259u) << "ceil(517 / 2)";
+  EXPECT_EQ(p.passes[1].output.width, 3u);
+  EXPECT_EQ(p.passes[1].output.height, 517u);
+}
+
+TEST_F(PlanOnNullDevice, SceneInputsAreRequestedOnlyWhenRead) {
+  Chain colourOnly(device(), testRegistry());
+  ASSERT_TRUE(colourOnly.insert("sepia").ok());
+  ASSERT_TRUE(colourOnly.insert("gaussian_blur").ok());
+  Plan p = planOf(colourOnly, k64);
+  EXPECT_FALSE(p.inputs.depth || p.inputs.normals || p.inputs.velocity || p.inputs.time);
+
+  Chain scene(device(), testRegistry());
+  ASSERT_TRUE(scene.insert("depth_probe").ok());
+  ASSERT_TRUE(scene.insert("animated").ok());
+  p = planOf(scene, k64);
+  EXPECT_TRUE(p.inputs.depth);
+  EXPECT_FALSE(p.inputs.velocity);
+  EXPECT_TRUE(p.inputs.time);
+  const TextureHandle t = upload(k64);
+  auto missing = scene.apply({t});
+  ASSERT_FALSE(missing.ok());
+  std::cout << "  refused: " << missing.error().describe() << "\n";
+  EXPECT_NE(missing.error().message.find("scene:depth"), std::string::npos);
+  device().destroyTexture(t);
+}
+
+TEST_F(PlanOnNullDevice, TargetsAreSharedWhenLifetimesDoNotOverlap) {
+  Chain chain(device(), testRegistry());
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.insert("gaussian_blur").ok());
+  const Plan p = planOf(chain, k64);
+  ASSERT_EQ(p.passes.size(), 6u);
+  // 5 transient values (3 rgba32f horizontals, 2 rgba16f verticals) in 2 targets.
+  EXPECT_EQ(p.targets.size(), 2u);
+  EXPECT_EQ(p.unsharedBytes, 64u * 48 * (3 * 16 + 2 * 8));
+  EXPECT_EQ(p.targetBytes, 64u * 48 * (16 + 8));
+  std::cout << "  three blurs: " << p.targetBytes << " B shared vs " << p.unsharedBytes << " B unshared\n";
+}
+
+TEST_F(PlanOnNullDevice, RemovingAnEffectFreesItsTargetsAndPipelines) {
+  const TextureHandle t = upload(k64);
+  {
+    Chain chain(device(), testRegistry());
+    auto blur = chain.insert("gaussian_blur");
+    ASSERT_TRUE(chain.insert("sepia").ok());
+    ASSERT_TRUE(chain.apply({t}).ok());
+    const size_t withBlur = device_.liveTextures();
+    const size_t pipelinesWithBlur = device_.livePipelines();
+    ASSERT_TRUE(chain.remove(*blur).ok());
+    ASSERT_TRUE(chain.apply({t}).ok());
+    std::cout << "  live textures with blur " << withBlur << ", without " << device_.liveTextures()
+              << "; pipelines " << pipelinesWithBlur << " → " << device_.livePipelines() << "\n";
+    // Blur's two targets (rgba32f, rgba16f) and its taps lookup are gone.
+    EXPECT_EQ(device_.liveTextures(), withBlur - 3);
+    EXPECT_LT(device_.livePipelines(), pipelinesWithBlur);
+  }
+  EXPECT_EQ(device_.liveTextures(), 1u) << "only the test's input is left";
+  EXPECT_EQ(device_.livePipelines(), 0u);
+  device().destroyTexture(t);
+}
+
+TEST_F(PlanOnNullDevice, TheSecondFrameCreatesAndCompilesNothing) {
+  Chain chain(device(), testRegistry());
+  ASSERT_TRUE(chain.insert("sepia").ok());
+  ASSERT_TRUE(chain.insert("monochrome").ok());
+  ASSERT_TRUE(chain.insert("gaussian_blur").ok());
+  const TextureHandle t = upload(k64);
+  ASSERT_TRUE(chain.apply({t}).ok());
+  const Plan first = planOf(chain, k64);
+  const NullDevice::Counts counts = device_.counts();
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.apply({t, 0.1 * i, 0.1}).ok());
+  EXPECT_EQ(device_.counts().textureCreations, counts.textureCreations);
+  EXPECT_EQ(device_.counts().pipelineCreations, counts.pipelineCreations);
+  EXPECT_EQ(planOf(chain, k64).compilations, first.compilations);
+  device().destroyTexture(t);
+}
+
+TEST_F(PlanOnNullDevice, PreviousFrameInputsAreRequested) {
+  for (bool last : {true, false}) {
+    Chain chain(device(), testRegistry());
+    auto fb = chain.insert("feedback_mix");
+    ASSERT_TRUE(fb.ok()) << fb.error().describe();
+    if (!last) {
+      ASSERT_TRUE(chain.insert("sepia", {{"domain", std::string("linear")}, {"i", 0.0}}).ok());
+    }
+    EXPECT_TRUE(planOf(chain, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
+  }
+  Chain counter(device(), testRegistry());
+  ASSERT_TRUE(counter.insert("frame_counter").ok());
+  EXPECT_TRUE(planOf(counter, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
+  Chain none(device(), testRegistry());
+  ASSERT_TRUE(none.insert("sepia").ok());
+  EXPECT_FALSE(planOf(none, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
+}
+
+TEST_F(PlanOnNullDevice, SkippedPassesForwardTheirInputAndDividedSizesFollowTheParameter) {
+  Chain chain(device(), testRegistry());
+  auto blur = chain.insert("gaussian_blur");
+  ASSERT_TRUE(blur.ok());
+  Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 2u) << "downsample 1: down and up skipped";
+  EXPECT_EQ(p.passes[1].output.width, 3u);
+  ASSERT_TRUE(chain.setParam(*blur, "downsample", std::string("4")).ok());
+  p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 4u);
+  EXPECT_EQ(p.passes[0].label, "gaussian_blur.down");
+  EXPECT_EQ(p.passes[0].output.width, 1u) << "ceil(3 / 4)";
+  EXPECT_EQ(p.passes[0].output.height, 130u) << "ceil(517 / 4)";
+  EXPECT_EQ(p.passes[2].output.height, 130u) << "the blur runs at the reduced size";
+  EXPECT_EQ(p.passes[3].output.width, 3u);
+  EXPECT_EQ(p.passes[3].output.height, 517u);
+  EXPECT_EQ(p.passes[3].target, -1) << "up writes the chain output";
+}
+
+}  // namespace
+}  // namespace postfx
