@@ -10,10 +10,11 @@ const char* usage() {
   return "usage:\n"
          "  postfx apply [--backend vulkan|gl] [--effect NAME[:key=value...]]... [--effects-dir DIR]...\n"
          "               [--format rgba8|rgba8_srgb|rgba16f|rgba32f] IN.png|IN.hdr OUT.png\n"
-         "  postfx plan [--backend vulkan|gl] [--effect ...]... [--size WxH] [--input-format F] [--no-fuse] [--no-cull]\n"
+         "  postfx plan [--backend vulkan|gl] [--effect ...]... [--size WxH] [--input-format F] [--no-fuse] [--no-cull] [--naive]\n"
          "  postfx list [--effects-dir DIR]...\n"
          "Effects apply in the order given. NAME is a built-in, an effect on an --effects-dir, or a .pfx path.\n"
-         "plan needs no GPU (it plans on a device that renders nothing; --backend is ignored).\n";
+         "plan needs no GPU (it plans on a device that renders nothing; --backend is ignored).\n"
+         "plan --naive prints the naive baseline: each effect on its own, no fusion, culling or sharing.\n";
 }
 
 Result<Args> parseArgs(int argc, char** argv) {
@@ -59,6 +60,8 @@ Result<Args> parseArgs(int argc, char** argv) {
       a.fuse = false;
     } else if (arg == "--no-cull") {
       a.cull = false;
+    } else if (arg == "--naive") {
+      a.naive = true;
     } else if (arg == "--size") {
       auto v = value("--size");
       if (!v) return v.error();

@@ -20,6 +20,7 @@ struct Args {
   std::string outputFormat;  // empty: the input's
   bool fuse = true;          // --no-fuse
   bool cull = true;          // --no-cull
+  bool naive = false;        // plan: --naive (ChainOptions::naive, the benchmarks' baseline)
   uint32_t width = 1920, height = 1080;  // plan: --size WxH
   std::string inputFormat = "rgba8_srgb";  // plan: --input-format
 };

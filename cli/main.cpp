@@ -50,6 +50,7 @@ int plan(const cli::Args& args, Registry& registry) {
   ChainOptions options;
   options.fuse = args.fuse;
   options.cull = args.cull;
+  options.naive = args.naive;
   Chain chain(device, registry, options);
   if (auto s = support::insertEffectSpecs(chain, registry, args.effects); !s) return fail(s.error());
   auto p = chain.plan({args.width, args.height, *format});

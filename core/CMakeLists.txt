@@ -33,6 +33,8 @@ add_library(postfx_core_base STATIC
   src/plan/plan_passes.cpp
   src/plan/plan_targets.cpp
   src/plan/plan_describe.cpp
+  src/plan/plan_naive.cpp
+  src/plan/plan_traffic.cpp
   src/run/executor_objects.cpp
   src/run/executor_realise.cpp
   src/run/executor_run.cpp

@@ -77,6 +77,17 @@ struct ChainOptions {
   // Cull effects whose parameters make them the identity and passes nothing
   // reads (disabled effects are always skipped). Off: for comparisons.
   bool cull = true;
+  // The naive baseline (docs/benchmarks.md): the chain runs as a user of a
+  // library that does not plan would run it — each effect as if it were its
+  // own chain, one after another. Implies fuse = false, cull = false and
+  // rgba16f intermediates: every effect's passes as its definition runs them
+  // at its parameter values (its skip_when rules are the effect's own
+  // structure and still hold), no identity culling, no dead-pass culling, no
+  // pass shared between effects, every pass output its own target (no
+  // memory shared between lifetimes), each effect's full-resolution output
+  // written as rgba16f and read by the next; the last writes outputFormat.
+  // For comparisons (postfx_bench, `postfx plan --naive`), never faster.
+  bool naive = false;
 };
 
 // What a repeated pass (RepeatRule in effect.hpp) did in the last apply().

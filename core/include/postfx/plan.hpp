@@ -62,6 +62,14 @@ struct Plan {
   PlanInputs inputs;
   std::vector<PlanCulled> culled;
   uint32_t compilations = 0;         // shader compilations this chain caused so far
+  // Memory traffic per frame as planned (plan_traffic.cpp): every pass's
+  // output written once, every distinct texture a pass reads counted once at
+  // its full size (whatever its taps: what a cache-friendly pass moves);
+  // a repeated pass counted once (its runs multiply both); scene buffers
+  // (host formats) not counted.
+  uint64_t bytesWritten = 0;
+  uint64_t bytesRead = 0;
+  bool naive = false;                // planned with ChainOptions::naive
 
   // A few lines a person can read (used in docs and notes).
   std::string describe() const;

@@ -17,7 +17,7 @@ Error notInChain(EffectHandle effect) {
 }  // namespace
 
 Chain::Chain(Device& device, Registry& registry, ChainOptions options)
-    : registry_(registry), options_(options), fusion_(std::make_unique<FusionCache>()),
+    : registry_(registry), options_(effectiveOptions(options)), fusion_(std::make_unique<FusionCache>()),
       executor_(std::make_unique<Executor>(device, registry)) {}
 
 Chain::~Chain() {

@@ -12,6 +12,8 @@ std::string Plan::describe() const {
       << "\n  inputs: color" << (inputs.depth ? ", depth" : "") << (inputs.normals ? ", normals" : "")
       << (inputs.velocity ? ", velocity" : "") << (inputs.masks ? ", masks" : "") << (inputs.time ? ", time" : "")
       << (inputs.previousFrames ? ", previous frames (kept by the chain)" : "") << "\n";
+  if (naive) out << "  naive baseline: no fusion, no culling, no sharing; rgba16f between effects\n";
+  out << "  traffic per frame: " << bytesWritten << " B written, " << bytesRead << " B read (each texture a pass reads once)\n";
   for (size_t i = 0; i < passes.size(); ++i) {
     const PlanPass& p = passes[i];
     out << "  pass " << i << ": " << p.label << " → " << p.output.width << "x" << p.output.height << " "

@@ -61,10 +61,11 @@ void planTargets(const ChainSnapshot& chain, Program& program, const std::vector
   const uint32_t outputValue = program.passes.back().value;
   const std::vector<bool> persistent = planHistories(chain, program, valueDesc);
   // A target free before pass `first` (same description), or a new one; it
-  // is then busy until pass `last`.
+  // is then busy until pass `last`. Naive: always a new one.
+  const bool share = !chain.options.naive;
   auto allocate = [&](const TextureDesc& desc, uint32_t first, uint32_t last) {
     int32_t chosen = -1;
-    for (size_t t = 0; t < plan.targets.size() && chosen < 0; ++t)
+    for (size_t t = 0; share && t < plan.targets.size() && chosen < 0; ++t)
       if (sameDesc(plan.targets[t].desc, desc) && plan.targets[t].lastPass < first) chosen = int32_t(t);
     if (chosen < 0) {
       plan.targets.push_back({desc, textureBytes(desc), first, last, 0});

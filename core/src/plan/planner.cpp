@@ -2,8 +2,10 @@
 
 namespace postfx {
 
-Result<std::unique_ptr<Program>> planProgram(const ChainSnapshot& chain, const TextureDesc& input,
+Result<std::unique_ptr<Program>> planProgram(const ChainSnapshot& given, const TextureDesc& input,
                                              FusionCache& fusion, const ShaderCompiler& compile) {
+  ChainSnapshot chain = given;
+  chain.options = effectiveOptions(given.options);
   auto program = std::make_unique<Program>();
   program->input = input;
   program->needsScene.assign(std::size(kSceneSources), 0);
@@ -21,7 +23,9 @@ Result<std::unique_ptr<Program>> planProgram(const ChainSnapshot& chain, const T
     plan.outputDesc = input;
   } else {
     planTargets(chain, *program, valueDesc);
+    planTraffic(chain, *program, valueDesc);
   }
+  plan.naive = chain.options.naive;
   plan.compilations = chain.compilations;
   return program;
 }

@@ -48,5 +48,11 @@ Status planPasses(const ChainSnapshot& chain, const std::vector<Unit>& units, Pr
                   std::vector<TextureDesc>& valueDesc, FusionCache& fusion, const ShaderCompiler& compile);
 // Stage 3: scene inputs, lifetimes, targets and histories.
 void planTargets(const ChainSnapshot& chain, Program& program, const std::vector<TextureDesc>& valueDesc);
+// Stage 4 (report only): Plan::bytesWritten / bytesRead.
+void planTraffic(const ChainSnapshot& chain, Program& program, const std::vector<TextureDesc>& valueDesc);
+
+// ChainOptions::naive's implications applied (plan_naive.cpp): what the
+// chain and the planner run with. Other options unchanged.
+ChainOptions effectiveOptions(const ChainOptions& options);
 
 }  // namespace postfx
