@@ -92,6 +92,7 @@ class Measured {
     auto plan = m->chain_->plan({image.width, image.height, image.format});
     if (!plan) return context("plan", plan.error());
     m->passes_ = plan->passes.size();
+    m->plan_ = *plan;
     // Scene buffers, only for chains whose plan reads them.
     const SceneImages* scene = nullptr;
     for (auto [needed, slot, name] : {std::tuple{plan->inputs.depth, &m->depth_, "depth"},
@@ -134,6 +135,7 @@ class Measured {
 
   const Chain& chain() const { return *chain_; }
   size_t passes() const { return passes_; }
+  const Plan& plan() const { return plan_; }
 
  private:
   explicit Measured(Device& device) : device_(device) {}
@@ -145,6 +147,7 @@ class Measured {
   std::array<uint8_t, 4> texel_{};
   uint64_t frames_ = 0;
   size_t passes_ = 0;
+  Plan plan_;
 };
 
 // A case ready to run: the measured chain, and the unit (the copy pass on
@@ -281,6 +284,12 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   state.counters["x_copy"] = perFrame / unitFrame;
   state.counters["copy_ms"] = unitFrame * 1e3;
   state.counters["passes"] = double(p.measured->passes());
+  // Where a plan's saving comes from (planned vs naive): traffic and memory.
+  const Plan& plan = p.measured->plan();
+  state.counters["written_mb"] = double(plan.bytesWritten) / 1e6;
+  state.counters["read_mb"] = double(plan.bytesRead) / 1e6;
+  state.counters["targets_mb"] = double(plan.targetBytes) / 1e6;
+  state.counters["fused"] = double(plan.fusedPasses);
   if (c.fps) state.counters["fps"] = 1.0 / perFrame;
   for (const IterationReport& r : p.measured->chain().lastIterations()) {
     state.counters["runs"] = double(r.iterations);
