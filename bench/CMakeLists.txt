@@ -10,6 +10,8 @@ add_executable(postfx_bench
   bench_effects.cpp
   bench_accuracy.cpp
   bench_chain.cpp
+  bench_floor.cpp
+  bench_fetches.cpp
 )
 target_link_libraries(postfx_bench PRIVATE postfx::core postfx::support benchmark::benchmark)
 if(POSTFX_BUILD_GL)
@@ -22,7 +24,8 @@ if(POSTFX_BUILD_VULKAN)
 endif()
 target_compile_definitions(postfx_bench PRIVATE
   POSTFX_BENCH_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
-  POSTFX_BENCH_COPY_EFFECT="${PROJECT_SOURCE_DIR}/tests/effects/copy.pfx")
+  POSTFX_BENCH_COPY_EFFECT="${PROJECT_SOURCE_DIR}/tests/effects/copy.pfx"
+  POSTFX_BENCH_FLOOR_DIR="${CMAKE_CURRENT_BINARY_DIR}/floors")
 postfx_warnings(postfx_bench)
 
 # Smoke mode: tiny frames, the shortest timing Google Benchmark allows; the

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_devices.hpp"
+#include "bench_floor.hpp"
 #include "bench_scene.hpp"
 #include "postfx/support/test_images.hpp"
 
@@ -188,6 +189,11 @@ PreparedSlot& slot() {
   return s;
 }
 
+std::map<std::string, uint32_t>& runsByCase() {
+  static std::map<std::string, uint32_t> runs;
+  return runs;
+}
+
 int& failures() {
   static int n = 0;
   return n;
@@ -224,7 +230,17 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   if (s.key != key) {
     s.prepared.reset();  // one prepared case at a time: 1080p targets add up
     s.key.clear();
-    auto p = Prepared::create(**found, c, size);
+    Case prepared = c;
+    if (c.floorOf) {  // the floor's effect file, written now (it follows the effect case's runs)
+      std::string summary;
+      auto path = writeFloorEffect(*c.floorOf, size, recordedRuns(backendName, c.floorOf->name), summary);
+      if (!path) {
+        fail(state, c.name + ": " + path.error().describe());
+        return;
+      }
+      prepared.steps = {{*path, {}}};
+    }
+    auto p = Prepared::create(**found, prepared, size);
     if (!p) {
       fail(state, c.name + " on " + backendName + ": " + p.error().describe());
       return;
@@ -292,6 +308,7 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   state.counters["fused"] = double(plan.fusedPasses);
   if (c.fps) state.counters["fps"] = 1.0 / perFrame;
   for (const IterationReport& r : p.measured->chain().lastIterations()) {
+    runsByCase()[backendName + "/" + c.name] = r.iterations;
     state.counters["runs"] = double(r.iterations);
     state.counters["bound"] = double(r.bound);
     state.counters["converged"] = r.converged ? 1.0 : 0.0;
@@ -299,6 +316,11 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
 }
 
 int failedCases() { return failures(); }
+
+uint32_t recordedRuns(const std::string& backend, const std::string& caseName) {
+  auto it = runsByCase().find(backend + "/" + caseName);
+  return it == runsByCase().end() ? 0 : it->second;
+}
 
 void releasePrepared() {
   slot().prepared.reset();

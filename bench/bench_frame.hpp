@@ -32,6 +32,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ struct Case {
   ChainOptions options{};
   bool unit = false;        // the copy pass itself (main registers it again at the end)
   bool fps = false;         // also report frames per second (chains)
+  // A fetch floor (bench_floor.hpp): the effect case it stands for; its
+  // steps are generated when it is prepared. x_floor = that case / this one.
+  std::shared_ptr<const Case> floorOf;
 };
 
 struct Size {
@@ -78,6 +82,9 @@ const std::string& copyEffect();
 // a repeated pass (canny's hysteresis).
 // Any error: state.SkipWithError with the library's description.
 void runCase(benchmark::State& state, const std::string& backend, const Case& c, Size size);
+
+// The runs of the last case's repeated pass on `backend` (0: none recorded).
+uint32_t recordedRuns(const std::string& backend, const std::string& caseName);
 
 // Releases the prepared case (call before releaseBackends()).
 void releasePrepared();

@@ -19,6 +19,7 @@
 
 #include "bench_cases.hpp"
 #include "bench_devices.hpp"
+#include "bench_floor.hpp"
 
 namespace {
 
@@ -62,9 +63,17 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("postfx_size", std::to_string(size.width) + "x" + std::to_string(size.height));
   benchmark::AddCustomContext("postfx_wait", "apply + 1x1 sync probe + 4-byte download per iteration");
 
-  std::vector<Case> cases = effectCases();
-  for (auto* more : {&accuracyCases, &chainCases})
-    for (Case& c : more()) cases.push_back(std::move(c));
+  // Each single-effect case is followed by its fetch floor (bench_floor.hpp),
+  // measured right after it on the same backend.
+  std::vector<Case> cases;
+  for (auto* group : {&effectCases, &accuracyCases}) {
+    for (Case& c : group()) {
+      const bool floored = !c.unit && c.steps.size() == 1 && c.name.rfind("unit/", 0) != 0;
+      cases.push_back(c);
+      if (floored) cases.push_back(floorCase(c));
+    }
+  }
+  for (Case& c : chainCases()) cases.push_back(std::move(c));
   // The unit once more at the end of each backend's cases: its time against
   // the first shows how far the machine's speed drifted during the run.
   for (const Case& c : effectCases())
