@@ -12,6 +12,7 @@ add_executable(postfx_bench
   bench_chain.cpp
   bench_floor.cpp
   bench_fetches.cpp
+  bench_startup.cpp
 )
 target_link_libraries(postfx_bench PRIVATE postfx::core postfx::support benchmark::benchmark)
 if(POSTFX_BUILD_GL)
@@ -38,4 +39,15 @@ add_test(NAME bench_smoke COMMAND postfx_bench --postfx_smoke --benchmark_min_ti
 set_tests_properties(bench_smoke PROPERTIES
   LABELS bench
   TIMEOUT 300
+  ENVIRONMENT "MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")
+
+# The start-up measurement's smoke (bench_startup.cpp): the budget15 chain's
+# start-up once per backend at 128x72, through the disk cache in the build
+# tree (empty the first time). Proves it runs; its numbers mean nothing.
+add_test(NAME bench_startup_smoke
+         COMMAND postfx_bench --postfx_startup=warm --postfx_smoke
+                 --postfx_cache=${CMAKE_CURRENT_BINARY_DIR}/startup_shader_cache)
+set_tests_properties(bench_startup_smoke PROPERTIES
+  LABELS bench
+  TIMEOUT 120
   ENVIRONMENT "MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/mesa_shader_cache")

@@ -23,6 +23,8 @@ Case inMode(Case c, Mode mode) {
   return c;
 }
 
+}  // namespace
+
 // Fifteen effects a frame might run, every built-in at least once: the HDR
 // stage (exposure, bloom, tone map), grading, edges and blurs in LDR, and a
 // user effect file. A cost exercise, not a look. Output: RGBA8 sRGB, the
@@ -47,8 +49,6 @@ std::vector<Step> budget15() {
       {copyEffect(), {}},
   };
 }
-
-}  // namespace
 
 std::vector<Case> chainCases() {
   std::vector<Case> cases;

@@ -151,31 +151,53 @@ class Measured {
   Plan plan_;
 };
 
-// A case ready to run: the measured chain, and the unit (the copy pass on
-// the LDR input) whose frames are interleaved with it.
+// The unit (the copy pass on the LDR input) of each backend and size, made
+// once and shared by every case on that backend: its chain is the same for
+// all, and making it per case doubled the preparation time (the smoke's).
+struct UnitSlot {
+  std::string key;
+  Backend* backend = nullptr;
+  std::unique_ptr<Measured> unit;
+};
+std::vector<UnitSlot>& units() {
+  static std::vector<UnitSlot> all;
+  return all;
+}
+Result<Measured*> unitFor(Backend& backend, const std::string& backendName, Size size) {
+  const std::string key = backendName + "/" + std::to_string(size.width) + "x" + std::to_string(size.height);
+  for (UnitSlot& u : units())
+    if (u.key == key) return u.unit.get();
+  auto unit = Measured::create(backend.device(), {{copyEffect(), {}}}, Input::Ldr, {}, size);
+  if (!unit) return context("unit (copy)", unit.error());
+  units().push_back({key, &backend, std::move(*unit)});
+  return units().back().unit.get();
+}
+
+// A case ready to run: the measured chain, and the unit whose frames are
+// interleaved with it.
 struct Prepared {
   Backend* backend = nullptr;
   std::unique_ptr<Measured> measured;
-  std::unique_ptr<Measured> unit;
+  Measured* unit = nullptr;
   std::vector<double> caseFrames, unitFrames;  // seconds per frame in the current run
 
-  static Result<std::unique_ptr<Prepared>> create(Backend& backend, const Case& c, Size size) {
+  static Result<std::unique_ptr<Prepared>> create(Backend& backend, const std::string& backendName, const Case& c,
+                                                  Size size) {
     auto p = std::make_unique<Prepared>();
     p->backend = &backend;
     Device& device = backend.device();
     auto measured = Measured::create(device, c.steps, c.input, c.options, size);
     if (!measured) return measured.error();
     p->measured = std::move(*measured);
-    auto unit = Measured::create(device, {{copyEffect(), {}}}, Input::Ldr, {}, size);
-    if (!unit) return context("unit (copy)", unit.error());
-    p->unit = std::move(*unit);
+    auto unit = unitFor(backend, backendName, size);
+    if (!unit) return unit.error();
+    p->unit = *unit;
     p->caseFrames.reserve(1 << 16);
     p->unitFrames.reserve(1 << 16);
     return p;
   }
   ~Prepared() {
     if (backend != nullptr) backend->device();  // GL: its context must be current while the chains release
-    unit.reset();
     measured.reset();
   }
 };
@@ -240,7 +262,7 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
       }
       prepared.steps = {{*path, {}}};
     }
-    auto p = Prepared::create(**found, prepared, size);
+    auto p = Prepared::create(**found, backendName, prepared, size);
     if (!p) {
       fail(state, c.name + " on " + backendName + ": " + p.error().describe());
       return;
@@ -325,6 +347,11 @@ uint32_t recordedRuns(const std::string& backend, const std::string& caseName) {
 void releasePrepared() {
   slot().prepared.reset();
   slot().key.clear();
+  for (UnitSlot& u : units()) {
+    u.backend->device();  // GL: current while the chain releases
+    u.unit.reset();
+  }
+  units().clear();
 }
 
 }  // namespace postfx::bench

@@ -2,7 +2,10 @@
 // backend, as Google Benchmark benchmarks named "<backend>/<case>".
 //
 //   postfx_bench [--postfx_size=WxH | --postfx_smoke] [Google Benchmark flags]
+//   postfx_bench --postfx_startup=cold|warm [--postfx_cache=DIR] [--postfx_backend=NAME] [--postfx_size=WxH]
 //
+// The second form measures the budget15 chain's start-up instead
+// (bench_startup.cpp) and prints one "postfx_startup {json}" line per backend.
 // Size: --postfx_size, else $POSTFX_BENCH_SIZE, else 1920x1080;
 // --postfx_smoke is 128x72 (CI: proves every case runs, measures nothing).
 // Times mean something only as ratios to the copy pass of the same run
@@ -37,10 +40,17 @@ int main(int argc, char** argv) {
   using namespace postfx::bench;
   Size size;
   const char* sizeText = std::getenv("POSTFX_BENCH_SIZE");
+  std::string startup, cacheDir, onlyBackend;
   // Take our flags out before Google Benchmark sees the rest.
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
-    if (std::strncmp(argv[i], "--postfx_size=", 14) == 0) {
+    if (std::strncmp(argv[i], "--postfx_startup=", 17) == 0) {
+      startup = argv[i] + 17;
+    } else if (std::strncmp(argv[i], "--postfx_cache=", 15) == 0) {
+      cacheDir = argv[i] + 15;
+    } else if (std::strncmp(argv[i], "--postfx_backend=", 17) == 0) {
+      onlyBackend = argv[i] + 17;
+    } else if (std::strncmp(argv[i], "--postfx_size=", 14) == 0) {
       sizeText = argv[i] + 14;
     } else if (std::strcmp(argv[i], "--postfx_smoke") == 0) {
       sizeText = "128x72";
@@ -57,6 +67,7 @@ int main(int argc, char** argv) {
     }
     size = *parsed;
   }
+  if (!startup.empty()) return runStartup(startup, cacheDir, size, onlyBackend);  // bench_startup.cpp
 
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
