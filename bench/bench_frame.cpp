@@ -204,6 +204,7 @@ struct Prepared {
 
 struct PreparedSlot {
   std::string key;
+  std::string floorSummary;  // a floor case's fetches per pass ("11+11+8+3+9x16+1")
   std::unique_ptr<Prepared> prepared;
 };
 PreparedSlot& slot() {
@@ -261,6 +262,9 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
         return;
       }
       prepared.steps = {{*path, {}}};
+      s.floorSummary = summary;
+    } else {
+      s.floorSummary.clear();
     }
     auto p = Prepared::create(**found, backendName, prepared, size);
     if (!p) {
@@ -272,7 +276,9 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   }
   Prepared& p = *s.prepared;
   const Device& device = p.backend->device();
-  state.SetLabel(device.info().deviceName);
+  // The label: the device, and for a floor its fetches per pass (tools/bench_table.py splits at " | ").
+  state.SetLabel(s.floorSummary.empty() ? device.info().deviceName
+                                        : device.info().deviceName + " | fetches " + s.floorSummary);
 
   // The timed loop: one case frame per iteration. Between iterations, with
   // the timer paused, copy frames (the unit) until their time reaches

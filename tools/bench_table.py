@@ -1,18 +1,23 @@
 #!/usr/bin/env python3
 """Runs postfx_bench and writes docs/generated/benchmarks.md: per backend, each
 case's time as a multiple of the copy pass measured in the same run (the x_copy
-counter: copy frames interleaved with the case's frames), the chains (fusion,
-the 15-effect budget), and an accuracy-vs-time table joining gaussian_blur's
-variants with their errors.
+counter: copy frames interleaved with the case's frames) and of its fetch floor
+(x_floor), the chains (planned against naive, fusion, the 15-effect budget),
+the budget chain's start-up (cold and warm), and an accuracy-vs-time table
+joining gaussian_blur's variants with their errors.
 
 Usage: tools/bench_table.py BUILD_DIR [OUT.md] [--size WxH] [--min-time S]
-                            [--filter REGEX] [--json FILE]
+                            [--filter REGEX] [--json FILE] [--no-startup]
+                            [--absolute] [--machine TEXT]
   --size      frame size (default 1920x1080; the run takes ~10 minutes on this
               project's 2 shared cores, a quarter of it canny's 256 hysteresis runs)
   --min-time  Google Benchmark's --benchmark_min_time per case, seconds (0.2)
   --filter    --benchmark_filter (default: every case)
   --json      read this postfx_bench JSON instead of running (a run writes
               BUILD_DIR/bench/benchmarks.json)
+  --no-startup  skip the start-up runs (cold and warm, one process per backend)
+  --absolute  also give milliseconds (tools/bench_gpu.sh on a real GPU)
+  --machine   replaces the "CPU rasterisers" paragraph (tools/bench_gpu.sh)
 Errors of the blur's downsample path come from tests/gpu/blur_downsample_test.cpp
 (run from BUILD_DIR when built, else the figures its header records)."""
 import argparse
@@ -32,11 +37,15 @@ ap.add_argument("--size", default="1920x1080")
 ap.add_argument("--min-time", default="0.2")
 ap.add_argument("--filter", default="")
 ap.add_argument("--json")
+ap.add_argument("--no-startup", action="store_true")
+ap.add_argument("--absolute", action="store_true")
+ap.add_argument("--machine")
 args = ap.parse_args()
 build, out = Path(args.build), Path(args.out)
 
 # --- run (or read) the benchmarks ---------------------------------------------
 load_before = os.getloadavg()
+errors = []
 if args.json:
     data = json.loads(Path(args.json).read_text())
 else:
@@ -51,12 +60,55 @@ else:
     (build / "bench").mkdir(parents=True, exist_ok=True)
     (build / "bench/benchmarks.json").write_text(run.stdout)
     data = json.loads(run.stdout)
-load_after = os.getloadavg()
+
+
+def run_startup():
+    """The budget15 chain's start-up per backend (bench_startup.cpp): cold with
+    no postfx disk cache and the driver's shader cache off; warm from a disk
+    cache (postfx's and the driver's) filled by a priming process. One process
+    per backend and mode, so nothing is warm in memory."""
+    import tempfile
+    exe = str(build / "bench/postfx_bench")
+    names = []
+    for b in data["benchmarks"]:
+        n = b["name"].split("/", 1)[0]
+        if n not in names:
+            names.append(n)
+    results = []
+    with tempfile.TemporaryDirectory(prefix="postfx_startup_") as tmp:
+        for name in names:
+            for mode in ("cold", "warm"):
+                env = dict(os.environ)
+                cache = Path(tmp) / name
+                if mode == "cold":
+                    env.update(MESA_SHADER_CACHE_DISABLE="true", __GL_SHADER_DISK_CACHE="0")
+                else:
+                    (cache / "driver").mkdir(parents=True, exist_ok=True)  # Mesa does not create parents
+                    env.pop("MESA_SHADER_CACHE_DISABLE", None)
+                    env.update(MESA_SHADER_CACHE_DIR=str(cache / "driver"), __GL_SHADER_DISK_CACHE="1",
+                               __GL_SHADER_DISK_CACHE_PATH=str(cache / "driver"),
+                               __GL_SHADER_DISK_CACHE_SKIP_CLEANUP="1")
+                cmd = [exe, f"--postfx_startup={mode}", f"--postfx_backend={name}", f"--postfx_size={size}",
+                       f"--postfx_cache={cache / 'postfx'}"]
+                runs = 2 if mode == "warm" else 1  # warm: the first process fills the caches
+                for i in range(runs):
+                    print("running:", " ".join(cmd), file=sys.stderr, flush=True)
+                    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
+                    if r.returncode != 0:
+                        errors.append(f"start-up {mode} on {name}: {r.stderr.strip()[-300:]}")
+                        break
+                    if i == runs - 1:
+                        for line in r.stdout.splitlines():
+                            if line.startswith("postfx_startup "):
+                                results.append(json.loads(line.split(" ", 1)[1]))
+    return results
+
+
 
 ctx = data["context"]
 size = ctx.get("postfx_size", args.size)
 to_ms = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
-rows, backends, cases, labels, errors = {}, [], [], {}, []
+rows, backends, cases, labels = {}, [], [], {}
 for b in data["benchmarks"]:
     if b.get("run_type", "iteration") != "iteration":
         continue
@@ -65,12 +117,24 @@ for b in data["benchmarks"]:
         errors.append(f"{b['name']}: {b.get('error_message', '?')}")
         continue
     b["ms"] = b["real_time"] * to_ms[b["time_unit"]]
+    label = b.get("label", "")
+    device, _, fetches = label.partition(" | fetches ")
+    b["fetches"] = fetches or None
     rows[(backend, case)] = b
-    labels[backend] = b.get("label", "")
+    labels[backend] = device
     if backend not in backends:
         backends.append(backend)
     if case not in cases:
         cases.append(case)
+
+
+startup = []
+if not args.no_startup and not args.json:
+    startup = run_startup()
+    (build / "bench/startup.json").write_text(json.dumps(startup, indent=1))
+elif args.json and (Path(args.json).parent / "startup.json").exists() and not args.no_startup:
+    startup = json.loads((Path(args.json).parent / "startup.json").read_text())
+load_after = os.getloadavg()
 
 
 def counter(backend, case, name):
@@ -140,11 +204,12 @@ cache = os.environ.get("MESA_SHADER_CACHE_DISABLE", "")
 L = ["# Benchmarks", "",
      f"Generated by `tools/bench_table.py` from `postfx_bench` at **{size}**; do not edit. "
      "How to run it and what the numbers mean: [docs/benchmarks.md](../benchmarks.md).", "",
-     "**These are CPU rasterisers** (Mesa 22.3 lavapipe and llvmpipe on "
-     f"{ctx.get('num_cpus', '?')} CPU cores at {ctx.get('mhz_per_cpu', '?')} MHz): only the ratios "
-     "mean something. `×copy` is a case's median frame time over the copy pass's, both measured on the "
-     "same backend over the same seconds (copy frames interleaved with the case's); absolute "
-     "milliseconds belong to a GPU.", "",
+     (args.machine or
+      "**These are CPU rasterisers** (Mesa 22.3 lavapipe and llvmpipe on "
+      f"{ctx.get('num_cpus', '?')} CPU cores at {ctx.get('mhz_per_cpu', '?')} MHz): only the ratios "
+      "mean something. `×copy` is a case's median frame time over the copy pass's, both measured on the "
+      "same backend over the same seconds (copy frames interleaved with the case's); absolute "
+      "milliseconds belong to a GPU."), "",
      f"Host load average (1 min) {load_before[0]:.1f} before the run and {load_after[0]:.1f} after (the "
      "machine is shared); Google Benchmark min time "
      f"{args.min_time} s per case; wall-clock time per frame; Mesa shader cache "
@@ -169,13 +234,34 @@ L += ["", "The copy pass: `tests/effects/copy.pfx`, one `Load` per pixel, RGBA8 
       "frame.", ""]
 
 
+def floor_ratio(b, c):
+    e, f = counter(b, c, "x_copy"), counter(b, "floor-" + c, "x_copy")
+    return e / f if e and f else None
+
+
+def ms(b, c):
+    """The case's median frame in milliseconds (x_copy × the copy's median)."""
+    x, u = counter(b, c, "x_copy"), counter(b, c, "copy_ms")
+    return x * u if x and u else None
+
+
 def effect_table(groups, title, note=None):
     sel = [c for c in cases if split(c)[0] in groups]
     if not sel:
         return
+    floors = any(("floor-" + c) in cases for c in sel)
     L.extend([f"## {title}", ""] + ([note, ""] if note else []))
-    L.extend(["| case | input | passes | " + " | ".join(f"{b} ×copy" for b in backends) + " | notes |",
-              "|---|---|---|" + "---|" * len(backends) + "---|"])
+    head = "| case | input | passes | "
+    if floors:
+        head += "fetches per pass (floor) | "
+    head += " | ".join(f"{b} ×copy" for b in backends)
+    if floors:
+        head += " | " + " | ".join(f"{b} ×floor" for b in backends)
+    if args.absolute:
+        head += " | " + " | ".join(f"{b} ms" for b in backends)
+    head += " | notes |"
+    ncols = 3 + (1 if floors else 0) + len(backends) * (1 + (1 if floors else 0) + (1 if args.absolute else 0)) + 1
+    L.extend([head, "|" + "---|" * ncols])
     for c in sel:
         _, effect, kv, fmt = split(c)
         name = effect + (" " + ", ".join(f"{k}={v}" if k else v for k, v in kv.items()) if kv else "")
@@ -189,35 +275,126 @@ def effect_table(groups, title, note=None):
                          + ("" if conv else " (stopped at the bound, not converged)"))
         if "fps" in first:
             notes.append("CPU frames/s " + " / ".join(f"{rows[(b, c)]['fps']:.2g}" for b in present))
-        L.append(f"| {name} | {fmt} | {int(first.get('passes', 0))} | "
-                 + " | ".join(cell(counter(b, c, "x_copy")) for b in backends) + f" | {'; '.join(notes)} |")
+        line = f"| {name} | {fmt} | {int(first.get('passes', 0))} | "
+        if floors:
+            fl = [rows[(b, 'floor-' + c)] for b in backends if (b, 'floor-' + c) in rows]
+            line += (fl[0]["fetches"] or "—") if fl else "—"
+            if fl and int(fl[0].get("passes", 0)) != int(first.get("passes", 0)):
+                notes.append(f"floor has {int(fl[0].get('passes', 0))} passes")
+            line += " | "
+        line += " | ".join(cell(counter(b, c, "x_copy")) for b in backends)
+        if floors:
+            line += " | " + " | ".join(cell(floor_ratio(b, c)) for b in backends)
+        if args.absolute:
+            line += " | " + " | ".join(cell(ms(b, c), "{:.3f}") for b in backends)
+        L.append(line + f" | {'; '.join(notes)} |")
     L.append("")
 
 
 effect_table({"effect"}, "Every built-in effect, default parameters",
              "Single effects write the input's format. HDR effects get the RGBA16F input (its copy costs "
-             "the ratio in the unit table's last column).")
+             "the ratio in the unit table's last column). `×floor` is the effect's time over its fetch "
+             "floor's, measured right after it on the same backend: as many passes, each with the plan's "
+             "output size and format and the effect pass's texture reads per pixel (the column before; "
+             "`9x16`: a repeated pass, 9 reads, run as often as the effect ran it) in one straight-line "
+             "pass with constant weights (bench/bench_floor.hpp; the counting rule per effect: "
+             "docs/benchmarks.md). 1 means the effect costs what its reads cost.")
 effect_table({"variant"}, "Variants")
-effect_table({"chain"}, "Chains",
-             "`sepia+monochrome`: two per-pixel effects, fused into one generated pass or run as two "
-             "(`ChainOptions::fuse = false`). `budget15`: the thesis's budget, 15 full-screen effects "
-             "(listed in bench/bench_chain.cpp), RGBA16F in, RGBA8 sRGB out. CPU frames/s are this CPU "
-             "rasteriser's, per backend in column order: no statement about any GPU.")
+chain_names = []
+for c in cases:
+    g, effect, kv, fmt = split(c)
+    if g == "chain" and effect not in chain_names:
+        chain_names.append(effect)
 
-budget = [c for c in cases if c.startswith("chain/budget15:fused")]
+
+def chain_case(name, mode):
+    for c in cases:
+        g, effect, kv, fmt = split(c)
+        if g == "chain" and effect == name and "" in kv and kv[""] == mode:
+            return c
+    return None
+
+
+def mb(b, c, k):
+    return counter(b, c, k) if c else None
+
+
+pairs = [(n, chain_case(n, "planned"), chain_case(n, "naive")) for n in chain_names]
+pairs = [p for p in pairs if p[1] and p[2]]
+if pairs:
+    L += ["## Chains: planned against naive", "",
+          "Naive (`ChainOptions::naive`, `postfx plan --naive`; defined in docs/benchmarks.md): the same "
+          "effects, parameters and shaders, each effect on its own as a library that does not plan would "
+          "run it: every effect's full-resolution RGBA16F output written and read by the next, nothing "
+          "fused, culled or shared, every pass output its own target. Planned: the default options. "
+          "Traffic is the plan's (`Plan::bytesWritten/bytesRead`: each pass's output once, each texture "
+          "a pass reads once, a repeated pass once). Speedup = naive ×copy / planned ×copy, per backend.", "",
+          "| chain | input | passes planned / naive | fused away | targets MB planned / naive | written MB planned / naive | read MB planned / naive | "
+          + " | ".join(f"{b} planned ×copy | {b} naive ×copy | {b} speedup" for b in backends) + " |",
+          "|" + "---|" * (7 + 3 * len(backends))]
+    for name, p, n in pairs:
+        b0 = next((b for b in backends if (b, p) in rows), None)
+        if b0 is None:
+            continue
+        fmt = split(p)[3]
+
+        def pn(k, f="{:.1f}"):
+            return f"{cell(mb(b0, p, k), f)} / {cell(mb(b0, n, k), f)}"
+
+        cells = []
+        for b in backends:
+            xp, xn = counter(b, p, "x_copy"), counter(b, n, "x_copy")
+            cells += [cell(xp), cell(xn), cell(xn / xp if xp and xn else None, "{:.2f}×")]
+        L.append(f"| {name} | {fmt} | {pn('passes', '{:.0f}')} | {cell(mb(b0, p, 'fused'), '{:.0f}')} | "
+                 f"{pn('targets_mb')} | {pn('written_mb')} | {pn('read_mb')} | " + " | ".join(cells) + " |")
+    L += ["", "Where the saving comes from: fusion removes passes (each one a full-screen write and read of "
+          "an RGBA16F intermediate: the written/read columns); target sharing only lowers memory (targets "
+          "column), not time; culling removes nothing in these chains (no identity effect, no unread pass).", ""]
+    if args.absolute:
+        L += ["| chain | " + " | ".join(f"{b} planned ms | {b} naive ms" for b in backends) + " |",
+              "|" + "---|" * (1 + 2 * len(backends))]
+        for name, p, n in pairs:
+            L.append(f"| {name} | " + " | ".join(f"{cell(ms(b, p), '{:.3f}')} | {cell(ms(b, n), '{:.3f}')}"
+                                                   for b in backends) + " |")
+        L.append("")
+
+effect_table({"chain"}, "Chains: every case",
+             "`sepia+monochrome`: two per-pixel effects, fused into one generated pass (planned) or run as two "
+             "(`no-fuse`, `ChainOptions::fuse = false`). `budget15`: the thesis's budget, 15 full-screen effects "
+             "(listed in bench/bench_chain.cpp), RGBA16F in, RGBA8 sRGB out. CPU frames/s are this "
+             "machine's, per backend in column order.")
+
+budget = [c for c in cases if c.startswith("chain/budget15:planned")]
 if budget:
     c = budget[0]
     L += ["### The 15-effect budget", "",
           "30 FPS leaves 33.3 ms a frame. The chain costs `×copy` copy passes, so it fits on a device "
-          "whose copy pass at this size takes at most 33.3 ms / ×copy. The ratios come from a CPU; a "
-          "GPU balances texture fetches, arithmetic and bandwidth differently, so this is an estimate to "
-          "check with `postfx_bench` on the GPU:", "",
-          "| backend | ×copy | CPU frames/s here | fits 30 FPS if the copy pass takes ≤ (ms) |",
+          "whose copy pass at this size takes at most 33.3 ms / ×copy. Measured on a CPU, this is an "
+          "estimate; on a GPU (tools/bench_gpu.sh) the frame time itself answers it:", "",
+          "| backend | ×copy | frames/s here | fits 30 FPS if the copy pass takes ≤ (ms) |",
           "|---|---|---|---|"]
     for b in backends:
         r, fps = counter(b, c, "x_copy"), counter(b, c, "fps")
         L.append(f"| {b} | {cell(r)} | {cell(fps, '{:.2f}')} | "
                  f"{cell(None if not r else 1000 / 30 / r, '{:.2f}')} |")
+    L.append("")
+
+if startup:
+    L += ["## Start-up of the budget15 chain", "",
+          "From a device the host already has to the first finished frame (bench/bench_startup.cpp), one "
+          "process per backend and mode. **cold**: a fresh registry, no postfx disk cache, the driver's "
+          "shader cache off (`MESA_SHADER_CACHE_DISABLE=true`, `__GL_SHADER_DISK_CACHE=0`); **warm**: the "
+          "postfx disk cache (`Registry::setDiskCache`) and the driver's cache filled by an earlier "
+          "process. Milliseconds of this machine (start-up is host CPU work: compiling, creating "
+          "pipelines, the driver's JIT); insert includes compiling the user effect file's shader, plan "
+          "the fused passes' (compilations / disk hits column), first frame the pipelines (the driver "
+          "compiles them there) and the frame itself; pipelines and JIT = first frame − steady frame.", "",
+          "| backend | mode | to first frame, ms | registry | insert | plan | first frame | of which pipelines + JIT | steady frame | postfx compilations / disk hits |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in startup:
+        L.append(f"| {r['backend']} | {r['mode']} | {r['to_first_frame_ms']:.1f} | {r['registry_ms']:.2f} | "
+                 f"{r['insert_ms']:.1f} | {r['plan_ms']:.1f} | {r['first_frame_ms']:.1f} | "
+                 f"{r['pipelines_jit_ms']:.1f} | {r['steady_frame_ms']:.1f} | {r['compilations']} / {r['disk_hits']} |")
     L.append("")
 
 acc = [c for c in cases if split(c)[0] == "accuracy"]
@@ -235,8 +412,9 @@ if acc:
           "in [0, 1] against the untruncated Gaussian, computed by this script from the tap formula "
           "(core/src/effects/generators.cpp).", "",
           "| σ | sampling | quality | downsample | " + " | ".join(f"{b} ×copy" for b in backends)
+          + " | fetches per pass (floor) | " + " | ".join(f"{b} ×floor" for b in backends)
           + " | downsample error mean / max | sampling bound | truncation, worst case |",
-          "|---|---|---|---|" + "---|" * len(backends) + "---|---|---|"]
+          "|---|---|---|---|" + "---|" * (2 * len(backends) + 1) + "---|---|---|"]
     for c in acc:
         _, _, kv, _ = split(c)
         sigma, f = float(kv["sigma"]), kv["downsample"]
@@ -244,8 +422,11 @@ if acc:
         de = downsample_err.get(sigma, {}).get(f)
         dcell = "full resolution" if f == "1" else (f"{de[0]:.2g} / {de[1]:.2g}" if de else "not measured")
         scell = "≤ 1" if kv["sampling"] == "linear" else "0"
+        fl = [rows[(b, 'floor-' + c)] for b in backends if (b, 'floor-' + c) in rows]
         L.append(f"| {kv['sigma']} | {kv['sampling']} | {kv['quality']} | {f} | "
                  + " | ".join(cell(counter(b, c, "x_copy")) for b in backends)
+                 + f" | {(fl[0]['fetches'] or '—') if fl else '—'} | "
+                 + " | ".join(cell(floor_ratio(b, c)) for b in backends)
                  + f" | {dcell} | {scell} | {truncation_lsb(sigma / float(f), k):.2g} |")
     L.append("")
 
