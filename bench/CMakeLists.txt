@@ -18,6 +18,14 @@ target_link_libraries(postfx_bench PRIVATE postfx::core postfx::support benchmar
 if(POSTFX_BUILD_GL)
   target_link_libraries(postfx_bench PRIVATE postfx::gl)
   target_compile_definitions(postfx_bench PRIVATE POSTFX_HAVE_GL=1)
+  # EGL (libegl-dev): GL on a real GPU without a window system (POSTFX_BENCH_GL=egl,
+  # tools/bench_gpu.sh); the default stays OSMesa.
+  pkg_check_modules(POSTFX_EGL IMPORTED_TARGET egl)
+  if(POSTFX_EGL_FOUND)
+    target_sources(postfx_bench PRIVATE bench_egl.cpp)
+    target_link_libraries(postfx_bench PRIVATE PkgConfig::POSTFX_EGL)
+    target_compile_definitions(postfx_bench PRIVATE POSTFX_BENCH_HAVE_EGL=1)
+  endif()
 endif()
 if(POSTFX_BUILD_VULKAN)
   target_link_libraries(postfx_bench PRIVATE postfx::vulkan)
