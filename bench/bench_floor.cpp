@@ -1,6 +1,7 @@
 #include "bench_floor.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

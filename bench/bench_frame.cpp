@@ -297,6 +297,22 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   auto record = [](std::vector<double>& v, double t) {
     if (v.size() < v.capacity()) v.push_back(t);  // reserved at preparation: no allocation here
   };
+  // One case frame, then unit frames up to kUnitShare of the case's time.
+  auto sample = [&]() -> Status {
+    const auto t0 = Clock::now();
+    Status st = p.measured->frame();
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    caseSeconds += t;
+    record(caseFrames, t);
+    do {
+      const auto u0 = Clock::now();
+      if (st) st = p.unit->frame();
+      const double u = std::chrono::duration<double>(Clock::now() - u0).count();
+      unitSeconds += u;
+      record(unitFrames, u);
+    } while (st && unitSeconds < kUnitShare * caseSeconds);
+    return st;
+  };
   for (auto _ : state) {
     const auto t0 = Clock::now();
     Status st = p.measured->frame();
@@ -317,6 +333,16 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
       break;
     }
   }
+  // A case slower than the min time got one or two frames from Google
+  // Benchmark: more, outside its timing, until the medians have minFrames()
+  // (chains: at least 5), so one burst of load does not make the number.
+  const size_t wanted = minFrames() <= 1 ? 0 : std::max<size_t>(minFrames(), c.fps ? 5 : 0);
+  while (!state.error_occurred() && !caseFrames.empty() && caseFrames.size() < wanted) {
+    if (Status st = sample(); !st) {
+      fail(state, c.name + " on " + backendName + ": " + st.error().describe());
+      break;
+    }
+  }
   if (state.error_occurred() || caseFrames.empty() || unitFrames.empty()) return;
 
   auto median = [](std::vector<double>& v) {
@@ -327,6 +353,7 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   const double unitFrame = median(unitFrames);
   state.counters["x_copy"] = perFrame / unitFrame;
   state.counters["copy_ms"] = unitFrame * 1e3;
+  state.counters["frames"] = double(caseFrames.size());
   state.counters["passes"] = double(p.measured->passes());
   // Where a plan's saving comes from (planned vs naive): traffic and memory.
   const Plan& plan = p.measured->plan();
@@ -344,6 +371,11 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
 }
 
 int failedCases() { return failures(); }
+
+size_t& minFrames() {
+  static size_t n = 3;
+  return n;
+}
 
 uint32_t recordedRuns(const std::string& backend, const std::string& caseName) {
   auto it = runsByCase().find(backend + "/" + caseName);

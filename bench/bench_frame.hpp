@@ -83,6 +83,11 @@ const std::string& copyEffect();
 // Any error: state.SkipWithError with the library's description.
 void runCase(benchmark::State& state, const std::string& backend, const Case& c, Size size);
 
+// The fewest frames a case's medians are taken over (frames beyond Google
+// Benchmark's iterations are run after them, untimed by it); chains at least
+// 5. Default 3; --postfx_smoke sets 1 (no extra frames), --postfx_min_frames=N.
+size_t& minFrames();
+
 // The runs of the last case's repeated pass on `backend` (0: none recorded).
 uint32_t recordedRuns(const std::string& backend, const std::string& caseName);
 

@@ -13,6 +13,7 @@
 // rasteriser is a CPU (docs/benchmarks.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -54,6 +55,9 @@ int main(int argc, char** argv) {
       sizeText = argv[i] + 14;
     } else if (std::strcmp(argv[i], "--postfx_smoke") == 0) {
       sizeText = "128x72";
+      minFrames() = 1;
+    } else if (std::strncmp(argv[i], "--postfx_min_frames=", 20) == 0) {
+      minFrames() = size_t(std::max(1, std::atoi(argv[i] + 20)));
     } else {
       argv[kept++] = argv[i];
     }
