@@ -329,9 +329,9 @@ if pairs:
           "fused, culled or shared, every pass output its own target. Planned: the default options. "
           "Traffic is the plan's (`Plan::bytesWritten/bytesRead`: each pass's output once, each texture "
           "a pass reads once, a repeated pass once). Speedup = naive ×copy / planned ×copy, per backend.", "",
-          "| chain | input | passes planned / naive | fused away | targets MB planned / naive | written MB planned / naive | read MB planned / naive | "
+          "| chain | input | passes planned / naive | fused away | culled | targets MB planned / naive | written MB planned / naive | read MB planned / naive | "
           + " | ".join(f"{b} planned ×copy | {b} naive ×copy | {b} speedup" for b in backends) + " |",
-          "|" + "---|" * (7 + 3 * len(backends))]
+          "|" + "---|" * (8 + 3 * len(backends))]
     for name, p, n in pairs:
         b0 = next((b for b in backends if (b, p) in rows), None)
         if b0 is None:
@@ -345,11 +345,14 @@ if pairs:
         for b in backends:
             xp, xn = counter(b, p, "x_copy"), counter(b, n, "x_copy")
             cells += [cell(xp), cell(xn), cell(xn / xp if xp and xn else None, "{:.2f}×")]
-        L.append(f"| {name} | {fmt} | {pn('passes', '{:.0f}')} | {cell(mb(b0, p, 'fused'), '{:.0f}')} | "
+        pp, np_, fu = mb(b0, p, "passes"), mb(b0, n, "passes"), mb(b0, p, "fused")
+        culled = np_ - pp - fu if None not in (pp, np_, fu) else None
+        L.append(f"| {name} | {fmt} | {pn('passes', '{:.0f}')} | {cell(fu, '{:.0f}')} | {cell(culled, '{:.0f}')} | "
                  f"{pn('targets_mb')} | {pn('written_mb')} | {pn('read_mb')} | " + " | ".join(cells) + " |")
-    L += ["", "Where the saving comes from: fusion removes passes (each one a full-screen write and read of "
-          "an RGBA16F intermediate: the written/read columns); target sharing only lowers memory (targets "
-          "column), not time; culling removes nothing in these chains (no identity effect, no unread pass).", ""]
+    L += ["", "Where the saving comes from: fusion removes passes (fused away: each one a full-screen write "
+          "and read of an RGBA16F intermediate, the written/read columns); culling removes passes of "
+          "identity effects and passes nothing reads (culled = naive − planned − fused away); target "
+          "sharing lowers memory (targets column), not the work.", ""]
     if args.absolute:
         L += ["| chain | " + " | ".join(f"{b} planned ms | {b} naive ms" for b in backends) + " |",
               "|" + "---|" * (1 + 2 * len(backends))]
