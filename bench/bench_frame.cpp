@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bench_devices.hpp"
+#include "bench_floor.hpp"
 #include "bench_scene.hpp"
 #include "postfx/support/test_images.hpp"
 
@@ -92,6 +93,7 @@ class Measured {
     auto plan = m->chain_->plan({image.width, image.height, image.format});
     if (!plan) return context("plan", plan.error());
     m->passes_ = plan->passes.size();
+    m->plan_ = *plan;
     // Scene buffers, only for chains whose plan reads them.
     const SceneImages* scene = nullptr;
     for (auto [needed, slot, name] : {std::tuple{plan->inputs.depth, &m->depth_, "depth"},
@@ -134,6 +136,7 @@ class Measured {
 
   const Chain& chain() const { return *chain_; }
   size_t passes() const { return passes_; }
+  const Plan& plan() const { return plan_; }
 
  private:
   explicit Measured(Device& device) : device_(device) {}
@@ -145,44 +148,73 @@ class Measured {
   std::array<uint8_t, 4> texel_{};
   uint64_t frames_ = 0;
   size_t passes_ = 0;
+  Plan plan_;
 };
 
-// A case ready to run: the measured chain, and the unit (the copy pass on
-// the LDR input) whose frames are interleaved with it.
+// The unit (the copy pass on the LDR input) of each backend and size, made
+// once and shared by every case on that backend: its chain is the same for
+// all, and making it per case doubled the preparation time (the smoke's).
+struct UnitSlot {
+  std::string key;
+  Backend* backend = nullptr;
+  std::unique_ptr<Measured> unit;
+};
+std::vector<UnitSlot>& units() {
+  static std::vector<UnitSlot> all;
+  return all;
+}
+Result<Measured*> unitFor(Backend& backend, const std::string& backendName, Size size) {
+  const std::string key = backendName + "/" + std::to_string(size.width) + "x" + std::to_string(size.height);
+  for (UnitSlot& u : units())
+    if (u.key == key) return u.unit.get();
+  auto unit = Measured::create(backend.device(), {{copyEffect(), {}}}, Input::Ldr, {}, size);
+  if (!unit) return context("unit (copy)", unit.error());
+  units().push_back({key, &backend, std::move(*unit)});
+  return units().back().unit.get();
+}
+
+// A case ready to run: the measured chain, and the unit whose frames are
+// interleaved with it.
 struct Prepared {
   Backend* backend = nullptr;
   std::unique_ptr<Measured> measured;
-  std::unique_ptr<Measured> unit;
+  Measured* unit = nullptr;
   std::vector<double> caseFrames, unitFrames;  // seconds per frame in the current run
 
-  static Result<std::unique_ptr<Prepared>> create(Backend& backend, const Case& c, Size size) {
+  static Result<std::unique_ptr<Prepared>> create(Backend& backend, const std::string& backendName, const Case& c,
+                                                  Size size) {
     auto p = std::make_unique<Prepared>();
     p->backend = &backend;
     Device& device = backend.device();
     auto measured = Measured::create(device, c.steps, c.input, c.options, size);
     if (!measured) return measured.error();
     p->measured = std::move(*measured);
-    auto unit = Measured::create(device, {{copyEffect(), {}}}, Input::Ldr, {}, size);
-    if (!unit) return context("unit (copy)", unit.error());
-    p->unit = std::move(*unit);
+    auto unit = unitFor(backend, backendName, size);
+    if (!unit) return unit.error();
+    p->unit = *unit;
     p->caseFrames.reserve(1 << 16);
     p->unitFrames.reserve(1 << 16);
     return p;
   }
   ~Prepared() {
     if (backend != nullptr) backend->device();  // GL: its context must be current while the chains release
-    unit.reset();
     measured.reset();
   }
 };
 
 struct PreparedSlot {
   std::string key;
+  std::string floorSummary;  // a floor case's fetches per pass ("11+11+8+3+9x16+1")
   std::unique_ptr<Prepared> prepared;
 };
 PreparedSlot& slot() {
   static PreparedSlot s;
   return s;
+}
+
+std::map<std::string, uint32_t>& runsByCase() {
+  static std::map<std::string, uint32_t> runs;
+  return runs;
 }
 
 int& failures() {
@@ -221,7 +253,20 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   if (s.key != key) {
     s.prepared.reset();  // one prepared case at a time: 1080p targets add up
     s.key.clear();
-    auto p = Prepared::create(**found, c, size);
+    Case prepared = c;
+    if (c.floorOf) {  // the floor's effect file, written now (it follows the effect case's runs)
+      std::string summary;
+      auto path = writeFloorEffect(*c.floorOf, size, recordedRuns(backendName, c.floorOf->name), summary);
+      if (!path) {
+        fail(state, c.name + ": " + path.error().describe());
+        return;
+      }
+      prepared.steps = {{*path, {}}};
+      s.floorSummary = summary;
+    } else {
+      s.floorSummary.clear();
+    }
+    auto p = Prepared::create(**found, backendName, prepared, size);
     if (!p) {
       fail(state, c.name + " on " + backendName + ": " + p.error().describe());
       return;
@@ -231,7 +276,9 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   }
   Prepared& p = *s.prepared;
   const Device& device = p.backend->device();
-  state.SetLabel(device.info().deviceName);
+  // The label: the device, and for a floor its fetches per pass (tools/bench_table.py splits at " | ").
+  state.SetLabel(s.floorSummary.empty() ? device.info().deviceName
+                                        : device.info().deviceName + " | fetches " + s.floorSummary);
 
   // The timed loop: one case frame per iteration. Between iterations, with
   // the timer paused, copy frames (the unit) until their time reaches
@@ -249,6 +296,22 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   unitFrames.clear();
   auto record = [](std::vector<double>& v, double t) {
     if (v.size() < v.capacity()) v.push_back(t);  // reserved at preparation: no allocation here
+  };
+  // One case frame, then unit frames up to kUnitShare of the case's time.
+  auto sample = [&]() -> Status {
+    const auto t0 = Clock::now();
+    Status st = p.measured->frame();
+    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
+    caseSeconds += t;
+    record(caseFrames, t);
+    do {
+      const auto u0 = Clock::now();
+      if (st) st = p.unit->frame();
+      const double u = std::chrono::duration<double>(Clock::now() - u0).count();
+      unitSeconds += u;
+      record(unitFrames, u);
+    } while (st && unitSeconds < kUnitShare * caseSeconds);
+    return st;
   };
   for (auto _ : state) {
     const auto t0 = Clock::now();
@@ -270,6 +333,16 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
       break;
     }
   }
+  // A case slower than the min time got one or two frames from Google
+  // Benchmark: more, outside its timing, until the medians have minFrames()
+  // (chains: at least 5), so one burst of load does not make the number.
+  const size_t wanted = minFrames() <= 1 ? 0 : std::max<size_t>(minFrames(), c.fps ? 5 : 0);
+  while (!state.error_occurred() && !caseFrames.empty() && caseFrames.size() < wanted) {
+    if (Status st = sample(); !st) {
+      fail(state, c.name + " on " + backendName + ": " + st.error().describe());
+      break;
+    }
+  }
   if (state.error_occurred() || caseFrames.empty() || unitFrames.empty()) return;
 
   auto median = [](std::vector<double>& v) {
@@ -280,9 +353,17 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   const double unitFrame = median(unitFrames);
   state.counters["x_copy"] = perFrame / unitFrame;
   state.counters["copy_ms"] = unitFrame * 1e3;
+  state.counters["frames"] = double(caseFrames.size());
   state.counters["passes"] = double(p.measured->passes());
+  // Where a plan's saving comes from (planned vs naive): traffic and memory.
+  const Plan& plan = p.measured->plan();
+  state.counters["written_mb"] = double(plan.bytesWritten) / 1e6;
+  state.counters["read_mb"] = double(plan.bytesRead) / 1e6;
+  state.counters["targets_mb"] = double(plan.targetBytes) / 1e6;
+  state.counters["fused"] = double(plan.fusedPasses);
   if (c.fps) state.counters["fps"] = 1.0 / perFrame;
   for (const IterationReport& r : p.measured->chain().lastIterations()) {
+    runsByCase()[backendName + "/" + c.name] = r.iterations;
     state.counters["runs"] = double(r.iterations);
     state.counters["bound"] = double(r.bound);
     state.counters["converged"] = r.converged ? 1.0 : 0.0;
@@ -291,9 +372,24 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
 
 int failedCases() { return failures(); }
 
+size_t& minFrames() {
+  static size_t n = 3;
+  return n;
+}
+
+uint32_t recordedRuns(const std::string& backend, const std::string& caseName) {
+  auto it = runsByCase().find(backend + "/" + caseName);
+  return it == runsByCase().end() ? 0 : it->second;
+}
+
 void releasePrepared() {
   slot().prepared.reset();
   slot().key.clear();
+  for (UnitSlot& u : units()) {
+    u.backend->device();  // GL: current while the chain releases
+    u.unit.reset();
+  }
+  units().clear();
 }
 
 }  // namespace postfx::bench
