@@ -12,6 +12,7 @@
 // R = D − 2(D·Nb)Nb, env = the "sphere_env" map at pfx_sphere_map_uv(R).
 // Fresnel (Schlick): F = f0 + (1 − f0)(1 − saturate(Nb·(−D)))^5.
 // glass = (1 − F)·plasma + F·env;  out.rgb = lerp(in.rgb, glass, g), alpha kept.
+#include "postfx/color.hlsli"
 #include "postfx/perturb.hlsli"
 
 cbuffer Params : register(b0) {
@@ -48,14 +49,14 @@ float4 main(float4 position : SV_Position) : SV_Target {
   const float2 o3 = pfx_sample_wrapped(flow, q1 + warp * o2, size).rg;
   const float3 plasma = lerp(color_a, color_b, 0.5 + 0.25 * (o3.x + o3.y));
   const float tau = tan(radians(fov_y) * 0.5);
-  const float3 d = normalize(float3((2.0 * p.x / pfx_input_size.x - 1.0) * (pfx_input_size.x / pfx_input_size.y) * tau,
-                                    (1.0 - 2.0 * p.y / pfx_input_size.y) * tau, -1.0));
+  const float3 d = pfx_normalize3(float3((2.0 * p.x / pfx_input_size.x - 1.0) * (pfx_input_size.x / pfx_input_size.y) * tau,
+                                         (1.0 - 2.0 * p.y / pfx_input_size.y) * tau, -1.0));
   float3 n = scene_normals.Load(pi).xyz;
-  n = dot(n, n) > 1e-8 ? normalize(n) : float3(0.0, 0.0, 1.0);
-  const float3 nb = normalize(n + bend * float3(o2, 0.0));
-  const float3 r = d - 2.0 * dot(d, nb) * nb;
+  n = pfx_dot3(n, n) > 1e-8 ? pfx_normalize3(n) : float3(0.0, 0.0, 1.0);
+  const float3 nb = pfx_normalize3(n + bend * float3(o2, 0.0));
+  const float3 r = d - 2.0 * pfx_dot3(d, nb) * nb;
   const float3 e = env.SampleLevel(env_sampler, pfx_sphere_map_uv(r), 0).rgb;
-  const float x = 1.0 - saturate(dot(nb, -d));
+  const float x = 1.0 - saturate(pfx_dot3(nb, -d));
   const float x2 = x * x;
   const float f = f0 + (1.0 - f0) * (x2 * x2 * x);
   const float3 glass = (1.0 - f) * plasma + f * e;

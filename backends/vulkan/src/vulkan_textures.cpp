@@ -172,18 +172,21 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
     return fail(detail::vkFailure("vkBindImageMemory", name, r));
   }
   if (Status st = detail::createView(s, t, name); !st) return fail(st.error());
-  if (Status st = s.beginRecording(); !st) return fail(st.error());
+  // Recorded where the passes that will write it are recorded (the host's
+  // command buffer inside a host frame), so the clear runs before them.
+  auto cmd = s.recordingBuffer();
+  if (!cmd) return fail(cmd.error());
   // Contents zero (transparent black) until uploaded or drawn: fresh memory
   // may hold anything, including the process's heap, and a pass that writes
   // no pixel must not show it (the contract in device.hpp). Then the layout
   // is the contract's.
-  detail::imageBarrier(s.cmd, t.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  detail::imageBarrier(*cmd, t.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                        VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_ACCESS_TRANSFER_WRITE_BIT);
   const VkClearColorValue zero{};
   VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  vkCmdClearColorImage(s.cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
-  detail::imageBarrier(s.cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+  vkCmdClearColorImage(*cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
+  detail::imageBarrier(*cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_ACCESS_TRANSFER_WRITE_BIT, detail::kUseStages, detail::kReadAccess);
   s.nameObject(VK_OBJECT_TYPE_IMAGE, detail::handleBits(t.image), name);

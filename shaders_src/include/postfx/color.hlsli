@@ -27,6 +27,13 @@ float pfx_dot3(float3 a, float3 b) {
   return s;
 }
 
+// v / |v| through pfx_dot3 (normalize() contains a dot(), lowered apart by
+// the two drivers like dot() itself).
+float3 pfx_normalize3(float3 v) {
+  precise float3 n = v / sqrt(pfx_dot3(v, v));
+  return n;
+}
+
 // Relative luminance (Rec. 709 / sRGB primaries), for linear-light RGB.
 static const float3 PFX_REC709 = float3(0.2126, 0.7152, 0.0722);
 // Luma (Rec. 601), for display-encoded R'G'B'.
