@@ -19,6 +19,7 @@ add_library(postfx_core_base STATIC
   src/effects/json_locations.cpp
   src/effects/effect_description.cpp
   src/effects/effect_link.cpp
+  src/effects/define_rules.cpp
   src/effects/generators.cpp
   src/effects/noise_maps.cpp
   src/effects/resource_description.cpp
@@ -28,6 +29,7 @@ add_library(postfx_core_base STATIC
   src/chain/chain.cpp
   src/plan/effect_state.cpp
   src/plan/fusion.cpp
+  src/plan/variants.cpp
   src/plan/planner.cpp
   src/plan/plan_units.cpp
   src/plan/plan_passes.cpp

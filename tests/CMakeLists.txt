@@ -11,6 +11,7 @@ add_executable(postfx_unit_tests
   reference/reference_color.cpp
   unit/registry_cache_test.cpp
   unit/chain_null_device_test.cpp
+  unit/variant_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

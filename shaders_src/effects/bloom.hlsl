@@ -51,8 +51,9 @@ cbuffer Params : register(b0) {
   float threshold;
   float knee;
   float intensity;
-  int bright_pass;  // 0 = soft_knee, 1 = tonemap, 2 = alpha_mask
 };
+// bright_pass is a compile-time choice (the .pfx's "defines" of the passes
+// that compile this file: BRIGHT_PASS, BRIGHT_PASS_soft_knee / _tonemap / _alpha_mask).
 
 Texture2D source : register(t0);
 Texture2D bloomLevel : register(t1);
@@ -72,19 +73,26 @@ float blockMask(int2 q, int2 last) { return (q.x < last.x && q.y < last.y) ? 1.0
 float4 fetch(int2 q) { return source.Load(int3(min(q, int2(pfx_input_size) - 1), 0)); }
 
 // (b * k, k) of texel q: b its bright-pass colour, k its Karis weight (0 outside).
-// Every variant's weight is computed and one selected (no branch, no loop).
+// The variant's weight alone is computed (compile-time choice, no branch, no loop).
 float4 brightTap(int2 q, int2 last) {
-  const float4 c = pfx_bloom_sanitise(fetch(q));
-  const float l = pfx_dot3(PFX_REC709, c.rgb);
+  const float4 raw = fetch(q);
+  // Only what the variant reads is built: a vector with an unread component
+  // leaves an undefined value that SPIRV-Cross's GLSL declares uninitialised.
+  const float3 rgb = min(max(float3(isnan(raw.r) ? 0.0 : raw.r, isnan(raw.g) ? 0.0 : raw.g, isnan(raw.b) ? 0.0 : raw.b),
+                             0.0), 65504.0);
+  const float l = pfx_dot3(PFX_REC709, rgb);
+#if BRIGHT_PASS == BRIGHT_PASS_soft_knee
   const float kc = min(max(l - threshold + knee, 0.0), 2.0 * knee);
   precise float curve = kc * kc / (4.0 * knee + 1e-5);
-  precise float soft = max(curve, l - threshold) / max(l, 1e-5);
+  precise float w = max(curve, l - threshold) / max(l, 1e-5);
+#elif BRIGHT_PASS == BRIGHT_PASS_tonemap
   const float e = max(l - threshold, 0.0);
-  precise float tone = e / (max(l, 1e-5) * (1.0 + e));
-  const float mask = saturate(c.a);
-  const float w = bright_pass == 0 ? soft : (bright_pass == 1 ? tone : mask);
+  precise float w = e / (max(l, 1e-5) * (1.0 + e));
+#else
+  const float w = saturate(min(max(isnan(raw.a) ? 0.0 : raw.a, 0.0), 65504.0));
+#endif
   precise float karis = blockMask(q, last) / (1.0 + l);
-  return float4((c.rgb * w) * karis, karis);
+  return float4((rgb * w) * karis, karis);
 }
 
 // The exact partition of resample.hlsl's `down`; at scale 0.5 a block is 1 or

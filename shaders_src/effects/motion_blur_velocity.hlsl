@@ -16,16 +16,16 @@
 // the other too) returns the pixel as read: the identity exactly, not an
 // average of N equal bilinear fetches. A non-finite velocity is treated as 0.
 // output velocity: (v.xy, 1 from the buffer / 0 from depth, 1) instead.
+// samples, source and output are compile-time choices (the .pfx's "defines":
+// SAMPLES, SOURCE, OUTPUT): the sample loop is unrolled, no branch reads a
+// uniform.
 cbuffer Params : register(b0) {
   float4x4 inv_view_proj;   // inverse of this frame's world -> clip
   float4x4 prev_view_proj;  // previous frame's world -> clip
   float2 pfx_input_size;
   float2 pfx_output_size;
-  int samples;
   float shutter;
   float max_length;
-  int source;  // 0 buffer, 1 depth, 2 depth_and_buffer
-  int output;  // 0 blur, 1 velocity
 };
 
 Texture2D image : register(t0);     // main, reconstructed: the colour; from_depth: scene:depth;
@@ -38,21 +38,24 @@ float4 main(float4 position : SV_Position) : SV_Target {
   const int2 p = int2(position.xy);
   const float4 read = velocity.Load(int3(p, 0));
   const float2 v = read.xy;
-  if (output == 1) return float4(v, source == 0 ? 1.0 : read.z, 1.0);
+#if OUTPUT == OUTPUT_velocity
+  return float4(v, SOURCE == SOURCE_buffer ? 1.0 : read.z, 1.0);
+#else
   const bool finite = !(isnan(v.x) || isnan(v.y) || isinf(v.x) || isinf(v.y));
   float2 m = finite ? shutter * v : float2(0.0, 0.0);
   precise float len2 = m.x * m.x + m.y * m.y;
   if (!(len2 > 0.0)) return image.Load(int3(p, 0));
   const float len = sqrt(len2);
   if (len > max_length) m = m * (max_length / len);
-  const float step = samples > 1 ? 1.0 / float(samples - 1) : 0.0;
-  const float first = samples > 1 ? -0.5 : 0.0;
+  const float step = SAMPLES > 1 ? 1.0 / float(SAMPLES - 1) : 0.0;
+  const float first = SAMPLES > 1 ? -0.5 : 0.0;
   float4 sum = float4(0.0, 0.0, 0.0, 0.0);
-  [loop] for (int i = 0; i < samples; ++i) {
+  [unroll] for (int i = 0; i < SAMPLES; ++i) {
     const float2 at = position.xy + m * (first + float(i) * step);
     sum += image.SampleLevel(pfx_sampler, at / pfx_input_size, 0);
   }
-  return sum / float(samples);
+  return sum / float(SAMPLES);
+#endif
 }
 
 // Camera motion from depth. Valid for any perspective projection whose clip w

@@ -3,13 +3,12 @@
 // lut: the same Y read through the generated tone texture (width W) at the
 //      texel-centre coordinate (Y * (W - 1) + 0.5) / W, so Y = 0 and Y = 1 hit
 //      the end entries exactly; linear filtering between entries.
-// A per-pixel effect (see monochrome.hlsl).
+// A per-pixel effect (see monochrome.hlsl). `method` and `domain` are
+// compile-time choices (the .pfx's "defines": METHOD, DOMAIN).
 #include "postfx/color.hlsli"
 
 #ifndef PFX_FUSED
 cbuffer Params : register(b0) {
-  int method;   // 0 = yiq, 1 = lut
-  int domain;   // 0 = display-encoded, 1 = linear light
   float i;
   float q;
 };
@@ -19,18 +18,24 @@ SamplerState pfx_sampler : register(s0);
 #endif
 
 float4 sepia_pixel(float4 c) {
-  float3 rgb = domain == 0 ? pfx_linear_to_srgb(c.rgb) : c.rgb;
-  float y = pfx_dot3(PFX_REC601, rgb);
-  float3 toned;
-  if (method == 0) {
-    toned = max(y + float3(0.956 * i + 0.620 * q, -0.272 * i - 0.647 * q, -1.108 * i + 1.705 * q), 0.0);
-  } else {
-    uint width, height;
-    tone.GetDimensions(width, height);
-    float u = (y * (width - 1) + 0.5) / width;
-    toned = tone.SampleLevel(pfx_sampler, float2(u, 0.5), 0).rgb;
-  }
-  return float4(domain == 0 ? pfx_srgb_to_linear(toned) : toned, c.a);
+#if DOMAIN == DOMAIN_display
+  float y = pfx_dot3(PFX_REC601, pfx_linear_to_srgb(c.rgb));
+#else
+  float y = pfx_dot3(PFX_REC601, c.rgb);
+#endif
+#if METHOD == METHOD_yiq
+  float3 toned = max(y + float3(0.956 * i + 0.620 * q, -0.272 * i - 0.647 * q, -1.108 * i + 1.705 * q), 0.0);
+#else
+  uint width, height;
+  tone.GetDimensions(width, height);
+  float u = (y * (width - 1) + 0.5) / width;
+  float3 toned = tone.SampleLevel(pfx_sampler, float2(u, 0.5), 0).rgb;
+#endif
+#if DOMAIN == DOMAIN_display
+  return float4(pfx_srgb_to_linear(toned), c.a);
+#else
+  return float4(toned, c.a);
+#endif
 }
 
 #ifndef PFX_FUSED

@@ -16,14 +16,15 @@
 // with OpenCV, pass borderType = cv::BORDER_REPLICATE (same kernel and signs
 // for ksize = 3, y down).
 //
+// `norm` and `output` are compile-time choices (the .pfx's "defines": NORM,
+// OUTPUT); the code below selects with #if, never a branch on a uniform.
+//
 // Sums of products are written out and `precise` (never dot()/length()): the
 // backends must compute the same arithmetic to stay bit-identical.
 #include "postfx/sobel.hlsli"
 
 cbuffer Params : register(b0) {
   float gain;
-  int norm;    // 0 = l2, 1 = l1
-  int output;  // 0 = magnitude, 1 = direction, 2 = gradient
 };
 
 Texture2D source : register(t0);
@@ -37,20 +38,23 @@ float4 main(float4 position : SV_Position) : SV_Target {
   precise float gx = grad.x;
   precise float gy = grad.y;
   precise float m2 = gx * gx + gy * gy;
-  precise float l1 = abs(gx) + abs(gy);
-  precise float m = gain * (norm == 1 ? l1 : sqrt(m2));
-  if (output == 1) {
-    float theta = 0.0;
-    if (m2 > 0.0) {
-      precise float t = (atan2(gy, gx) + PFX_PI) * PFX_INV_TWO_PI;
-      theta = t;
-    }
-    return float4(theta, m, 0.0, 1.0);
+#if NORM == NORM_l1
+  precise float m = gain * (abs(gx) + abs(gy));
+#else
+  precise float m = gain * sqrt(m2);
+#endif
+#if OUTPUT == OUTPUT_direction
+  float theta = 0.0;
+  if (m2 > 0.0) {
+    precise float t = (atan2(gy, gx) + PFX_PI) * PFX_INV_TWO_PI;
+    theta = t;
   }
-  if (output == 2) {
-    precise float sx = gain * gx;
-    precise float sy = gain * gy;
-    return float4(sx, sy, m, 1.0);
-  }
+  return float4(theta, m, 0.0, 1.0);
+#elif OUTPUT == OUTPUT_gradient
+  precise float sx = gain * gx;
+  precise float sy = gain * gy;
+  return float4(sx, sy, m, 1.0);
+#else
   return float4(m, m, m, 1.0);
+#endif
 }

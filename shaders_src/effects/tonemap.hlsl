@@ -22,12 +22,12 @@
 // Written-out products and pfx_dot3 (never dot()) keep GL and Vulkan identical.
 // A per-pixel effect (see monochrome.hlsl): everything but tonemap_pixel is
 // hidden from fusion by PFX_FUSED, and it declares no helpers of its own so it
-// can be fused more than once in a chain.
+// can be fused more than once in a chain. `curve` is a compile-time choice
+// (the .pfx's "defines": CURVE, CURVE_reinhard ... CURVE_clamp).
 #include "postfx/color.hlsli"
 
 #ifndef PFX_FUSED
 cbuffer Params : register(b0) {
-  int curve;       // 0 = reinhard, 1 = reinhard_white, 2 = aces, 3 = clamp
   float exposure;  // stops
   float white;     // L_white, reinhard_white only
 };
@@ -43,17 +43,17 @@ float4 tonemap_pixel(float4 c) {
   precise float3 scaled = rgb * exp2(exposure);
   float3 x = min(max(scaled, 0.0), kMaxExposed);
   precise float3 y;
-  if (curve == 0) {
-    y = x / (1.0 + x);
-  } else if (curve == 1) {
-    float l = pfx_dot3(PFX_REC709, x);
-    precise float ratio = (1.0 + l / (white * white)) / (1.0 + l);
-    y = min(x * ratio, kMaxOutput);
-  } else if (curve == 2) {
-    y = saturate((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14));
-  } else {
-    y = saturate(x);
-  }
+#if CURVE == CURVE_reinhard
+  y = x / (1.0 + x);
+#elif CURVE == CURVE_reinhard_white
+  float l = pfx_dot3(PFX_REC709, x);
+  precise float ratio = (1.0 + l / (white * white)) / (1.0 + l);
+  y = min(x * ratio, kMaxOutput);
+#elif CURVE == CURVE_aces
+  y = saturate((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14));
+#else
+  y = saturate(x);
+#endif
   return float4(y, isnan(c.a) ? 0.0 : c.a);
 }
 

@@ -163,7 +163,9 @@ int main(int argc, char** argv) {
       const fs::path shaderPath = input.parent_path() / pass.shader;
       auto text = readText(shaderPath);
       if (!text) return fail(makeError(ErrorCode::FileNotFound, "shader '" + shaderPath.string() + "' not found", pass.where));
-      auto compiled = compileShader({shaderPath.string(), *text, pass.language, ShaderStage::Fragment, pass.entry}, options);
+      CompileOptions passOptions = options;  // the default variant: defines at the defaults
+      passOptions.defines = passDefines(*desc, pass, defaultValues(*desc));
+      auto compiled = compileShader({shaderPath.string(), *text, pass.language, ShaderStage::Fragment, pass.entry}, passOptions);
       if (!compiled) return fail(compiled.error());
       deps.insert(deps.end(), compiled->dependencies.begin(), compiled->dependencies.end());
       shaders.push_back(*compiled);

@@ -164,6 +164,40 @@ TEST_P(GaussianBlur, TinyAndOddImages) {
               std::to_string(w) + "x" + std::to_string(h));
 }
 
+// The intermediate format (the targets between the passes) as an accuracy
+// knob: rgba16f adds one fp16 rounding of the horizontal pass's result (on
+// llvmpipe toward zero: up to 1 fp16 ulp, relative 2^-10), which the
+// vertical pass's weights (summing to 1) carry to the output. Bounds: RGBA8
+// 1 LSB (the final rounding still dominates: 2^-10 of 255 is 0.25 LSB);
+// RGBA16F 3 fp16 ulps (the intermediate's one, the toward-zero write's one,
+// fp32 sums); RGBA32F one fp16 ulp at the reference's magnitude plus 1e-5.
+TEST_P(GaussianBlur, IntermediateFormatIsAnAccuracyKnob) {
+  DebugMessageGuard guard(backend());
+  for (const char* intermediate : {"rgba32f", "rgba16f"})
+    for (Format f : {Format::RGBA8_UNORM, Format::RGBA16F, Format::RGBA32F}) {
+      Difference worst;
+      for (double sigma : {2.0, 5.0})
+        for (const InputImage& input : standardImages(f)) {
+          const Image in = encode(input.pixels, f);
+          const EffectStep step{"gaussian_blur", {{"sigma", sigma}, {"sampling", sampling()},
+                                                  {"intermediate", std::string(intermediate)}}};
+          const Image gpu = runChain(backend().device(), testRegistry(), in, {step});
+          ASSERT_FALSE(gpu.bytes.empty());
+          const PixelsD refPixels = reference::gaussianBlur(decode(in), {sigma, "3sigma"});
+          const Difference d = compare(gpu, encode(refPixels, f));
+          double mag = 0;
+          for (double v : refPixels.rgba) mag = std::max(mag, std::fabs(v));
+          const double sub = sampling() == "linear" ? kLinearSubtexel * range(decode(in)) : 0.0;
+          if (f == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, 1.0 + sub * 255.0) << intermediate << " " << input.id;
+          else if (f == Format::RGBA16F) EXPECT_LE(d.maxAbs, sub + 3.0 * halfUlp(mag)) << intermediate << " " << input.id;
+          else EXPECT_LE(d.maxAbs, sub + halfUlp(mag) + 1e-5) << intermediate << " " << input.id;
+          if (d.maxAbs >= worst.maxAbs) worst = d;
+        }
+      std::cout << "  intermediate " << intermediate << ", " << sampling() << " " << toString(f)
+                << ", worst of sigma 2/5 over the standard images: " << describe(worst) << "\n";
+    }
+}
+
 std::string name(const ::testing::TestParamInfo<Param>& info) {
   return std::get<0>(info.param) + "_" + std::get<1>(info.param);
 }

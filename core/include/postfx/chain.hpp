@@ -35,6 +35,7 @@ namespace postfx {
 struct EffectInstance;
 struct Program;
 class FusionCache;
+class VariantCache;
 class Executor;
 
 struct EffectHandle {
@@ -163,6 +164,7 @@ class Chain {
   ChainOptions options_;
   std::vector<std::unique_ptr<EffectInstance>> effects_;
   std::unique_ptr<FusionCache> fusion_;   // fused shaders, kept across plans
+  std::unique_ptr<VariantCache> variants_;  // pass variants (defines), kept across plans
   std::unique_ptr<Program> program_;      // the current plan (planner.hpp)
   std::unique_ptr<Executor> executor_;    // realises and runs it (the only Device user)
   uint32_t compilations_ = 0;             // shader compilations caused by this chain (loads, fusion)

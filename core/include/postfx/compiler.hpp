@@ -39,8 +39,17 @@ struct ShaderSource {
   std::string entry = "main";  // the entry function; also the SPIR-V entry point's name
 };
 
+// `#define name value`, seen by the shader before its first line (a glslang
+// preamble: the source's line numbers are unchanged).
+struct ShaderDefine {
+  std::string name;
+  std::string value;
+  bool operator==(const ShaderDefine&) const = default;
+};
+
 struct CompileOptions {
   bool optimize = true;          // spirv-opt performance passes
+  std::vector<ShaderDefine> defines;  // in this order; part of the shader cache's key
   IncludeResolver resolveInclude;  // null: includes resolve against the includer's
                                    // folder, then the built-in postfx/ headers
   // true: the module is an effect pass (or the full-screen vertex shader) and

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -92,6 +93,22 @@ struct RepeatRule {
   std::string checkEveryParam;  // non-empty: an int parameter (min >= 0) gives check_every
 };
 
+// A preprocessor define a pass's shader is compiled with, its value taken
+// from the effect's parameters when the chain plans ("defines" in the .pfx):
+// one compiled variant per set of values, so code the values select costs no
+// branch in the shader. Param: an enum (value: the choice's index; the
+// shader also sees NAME_<choice> = that choice's index for every choice made
+// of letters, digits and '_'), a bool (0 or 1) or an int whose range holds at
+// most kMaxDefineValues values (its value). Entries: the number of entries a
+// generated table holds for the current parameters (a generator that says
+// so, e.g. gaussian_taps: the taps, centre included).
+struct DefineRule {
+  enum class Kind : uint8_t { Param, Entries } kind = Kind::Param;
+  std::string name;    // [A-Z][A-Z0-9_]*, not starting with PFX_
+  std::string source;  // the parameter (Param) or the resource (Entries)
+};
+inline constexpr int kMaxDefineValues = 256;
+
 struct PassDescription {
   std::string name;
   std::string shader;   // path relative to the effect file (as written in the file)
@@ -99,9 +116,12 @@ struct PassDescription {
   ShaderLanguage language = ShaderLanguage::Hlsl;  // from the shader's extension
   std::vector<PassInputDesc> inputs;               // inputs[i] binds at register(t i)
   std::optional<Format> format;  // intermediate passes only; default: the chain's intermediate format
+  std::string formatParam;       // {"param": p}: p's choice (an enum of format names) gives the
+                                 // format, `format` holds its default's
   SizeRule size;                 // default: the effect's input size
   std::vector<SkipCondition> skipWhen;  // all hold: the pass is skipped
   RepeatRule repeat;             // "repeat": {"max": ..., "check_every": ...}
+  std::vector<DefineRule> defines;  // the effect's "defines", then the pass's own
   SourceLocation where;          // of the pass in the effect file
 };
 
@@ -160,6 +180,9 @@ inline constexpr const char* kSceneSources[] = {"scene:depth", "scene:normals", 
 
 struct CompiledPass {
   PassDescription desc;
+  // The defines `spirv` was compiled with (passDefines at the effect's
+  // defaults for a loaded effect; another variant's values for the plan's).
+  std::vector<ShaderDefine> defines;
   std::string sourcePath;   // the shader as read (fusion recompiles per-pixel effects)
   std::string sourceText;
   std::vector<uint32_t> spirv;
@@ -187,7 +210,23 @@ struct EffectDefinition {
   std::vector<FileStamp> stamps;  // those on disk, one per path, as loaded; empty for built-ins
 };
 
-// Binds compiled shaders to a description: checks every cbuffer member is a
+// The defines pass `pass` of `desc` compiles with when its parameters hold
+// `values` (indexed like desc.params): per DefineRule in order, NAME = value,
+// then an enum's NAME_<choice> constants. Empty for a pass without rules.
+std::vector<ShaderDefine> passDefines(const EffectDescription& desc, const PassDescription& pass,
+                                      std::span<const ParamComponents> values);
+// Every parameter's default, indexed like desc.params.
+std::vector<ParamComponents> defaultValues(const EffectDescription& desc);
+
+// Binds one shader, compiled with `defines`, to pass `pass` of `desc` (the
+// per-pass half of linkEffect; the plan's variants use it alone): reflection
+// against parameters, reserved uniforms and inputs. `paramUsed` (optional,
+// indexed like desc.params) gets the parameters the shader's cbuffer holds.
+Result<CompiledPass> linkPass(const EffectDescription& desc, size_t pass, CompiledShader shader,
+                              std::vector<ShaderDefine> defines, std::vector<bool>* paramUsed = nullptr);
+
+// Binds compiled shaders (each compiled with its pass's passDefines at the
+// defaults) to a description: checks every cbuffer member is a
 // parameter or reserved name of a matching type, that parameters are used by
 // some pass, and that each pass's texture slots match its declared inputs.
 Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription desc,

@@ -23,6 +23,11 @@ struct Generator {
   bool twoDimensional = false;
   // Reads the resource's period / octaves / seed (others refuse those keys).
   bool noiseSettings = false;
+  // Tables whose used length depends on the parameters: how many entries
+  // (texels from 0) `generate` fills for these values; a "defines" rule
+  // {"entries": resource} reads it. Null: not offered.
+  uint32_t (*entries)(const EffectDescription& effect, const ResourceDesc& resource,
+                      std::span<const ParamComponents> values) = nullptr;
 };
 
 const Generator* findGenerator(std::string_view name);
@@ -86,6 +91,7 @@ void sphereEnvTexel(uint32_t x, uint32_t y, uint32_t width, uint32_t height, dou
 // discrete: entry j is tap i = j (offset j). linear: entry j > 0 is the tap
 // pair (2j-1, 2j) as one bilinear fetch: weight w + w', offset at their
 // weighted mean (Rákos 2010). A shader sums w0·c(0) + Σ w_j·(c(+o_j) + c(-o_j)).
+// Its `entries` is n (1 + radius discrete, 1 + ceil(radius / 2) linear).
 
 // The sepia tone curve of the dependent-read method: entry k holds the YIQ
 // sepia colour (display-encoded, clamped to [0,1]) of luma Y = k / (width-1)

@@ -26,6 +26,8 @@ struct PlanInputs {
 struct PlanPass {
   std::string label;                 // "sepia.main", or "fused(sepia+monochrome)"
   std::vector<uint32_t> effects;     // EffectHandle ids it implements (several when fused)
+  std::string variant;               // "SAMPLING=0 TAP_COUNT=7": the values of the defines its
+                                     // shader was compiled with ("" for none; unfused passes only)
   TextureDesc output;
   int32_t target = -1;               // index into Plan::targets; -1: the chain's output
                                      // texture; -2: a history kept for "previous" inputs

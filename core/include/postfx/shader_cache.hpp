@@ -4,7 +4,8 @@
 //
 // Keying, in two steps because the included texts are known only after a
 // compile has resolved the #includes:
-//   key = FNV-1a-64(compiler tag, text, language, stage, entry, optimize) —
+//   key = FNV-1a-64(compiler tag, text, language, stage, entry, optimize,
+//         defines) —
 //         independent of the shader's path;
 //   an entry stores, per #include the compile resolved, the name as written,
 //   which file included it and the FNV-1a-64 of the text it got.

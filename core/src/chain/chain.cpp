@@ -18,6 +18,7 @@ Error notInChain(EffectHandle effect) {
 
 Chain::Chain(Device& device, Registry& registry, ChainOptions options)
     : registry_(registry), options_(options), fusion_(std::make_unique<FusionCache>()),
+      variants_(std::make_unique<VariantCache>()),
       executor_(std::make_unique<Executor>(device, registry)) {}
 
 Chain::~Chain() {
@@ -155,11 +156,15 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     auto c = checkParam(params[i], value);
     if (!c) return c.error();
     const bool changed = inst->values[i] != *c;
+    // Culling, skipping, sizes or the shader variant change: replan.
+    std::vector<ParamComponents> before;  // only for a parameter shaping a counted table
+    if (changed && program_ && shapesCountedTable(*inst->def, i)) before = inst->values;
     inst->values[i] = *c;
     for (auto& r : inst->objects.resources)  // regenerated before the next frame
       for (const char* p : r.generator->params)
         if (name == p) r.dirty = true;
-    if (changed && planRelevant(*inst->def, i)) invalidate();  // culling, skipping or sizes change
+    if (changed && planRelevant(*inst->def, i)) invalidate();
+    if (!before.empty() && variantChanged(*inst->def, before, inst->values)) invalidate();
     return okStatus();
   }
   return makeError(ErrorCode::UnknownParameter,
@@ -203,14 +208,14 @@ Result<const Program*> Chain::programFor(const TextureDesc& input) {
   std::vector<EffectState> states;
   for (const auto& e : effects_) states.push_back(e->state());
   ChainSnapshot snapshot{states, options_, !registry_.chainShaders().countChanged.empty(), 0};
-  // Fused passes compile through the registry's shader cache.
+  // Fused passes and pass variants compile through the registry's shader cache.
   const ShaderCompiler compile = [this](const ShaderSource& source, const CompileOptions& options) {
     const size_t before = registry_.compileStats().compilations;
     auto compiled = registry_.compileShader(source, options);
     compilations_ += uint32_t(registry_.compileStats().compilations - before);
     return compiled;
   };
-  auto built = planProgram(snapshot, input, *fusion_, compile);
+  auto built = planProgram(snapshot, input, *fusion_, *variants_, compile);
   if (!built) return built.error();
   (*built)->plan.compilations = compilations_;  // including the fused passes it compiled
   executor_->invalidate();

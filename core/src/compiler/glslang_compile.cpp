@@ -78,6 +78,9 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
   const int length = int(source.text.size());
   const char* name = source.path.c_str();
   shader.setStringsWithLengthsAndNames(&text, &length, &name, 1);
+  std::string preamble;
+  for (const ShaderDefine& d : options.defines) preamble += "#define " + d.name + " " + d.value + "\n";
+  if (!preamble.empty()) shader.setPreamble(preamble.c_str());
   shader.setEntryPoint(source.entry.c_str());
   shader.setSourceEntryPoint(source.entry.c_str());
   shader.setEnvInput(hlsl ? glslang::EShSourceHlsl : glslang::EShSourceGlsl, stage,

@@ -7,6 +7,7 @@
 #include <regex>
 #include <set>
 
+#include "effects/define_rules.hpp"
 #include "effects/json_locations.hpp"
 #include "effects/resource_description.hpp"
 #include "postfx/effect.hpp"
@@ -193,7 +194,7 @@ class Parser {
 
   Result<PassDescription> pass(const json& v, const std::string& pointer) const {
     if (!v.is_object()) return error(pointer, "a pass must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when", "repeat"}));
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when", "repeat", "defines"}));
     PassDescription p;
     p.where = locations_.at(path_, pointer);
     auto name = string(v, pointer, "name", true);
@@ -213,7 +214,12 @@ class Parser {
     auto entry = string(v, pointer, "entry", false, "main");
     if (!entry) return entry.error();
     p.entry = *entry;
-    if (v.contains("format")) {
+    if (v.contains("format") && v["format"].is_object()) {  // {"param": enum of format names}, checked in effect()
+      POSTFX_TRY(onlyKeys(v["format"], pointer + "/format", {"param"}));
+      auto f = string(v["format"], pointer + "/format", "param", true);
+      if (!f) return f.error();
+      p.formatParam = *f;
+    } else if (v.contains("format")) {
       auto f = string(v, pointer, "format", true);
       if (!f) return f.error();
       p.format = parseFormat(*f);
@@ -321,7 +327,7 @@ class Parser {
 
   Result<EffectDescription> effect(const json& root) const {
     if (!root.is_object()) return error("", "an effect file is a JSON object");
-    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel"}));
+    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel", "defines"}));
     EffectDescription e;
     e.path = path_;
     auto name = string(root, "", "name", true);
@@ -383,10 +389,22 @@ class Parser {
           return error("/passes/" + std::to_string(i) + "/inputs/" + std::to_string(k),
                        "'" + s + "' names no pass of this effect");
       }
+    const LocatedError located = [this](const std::string& at, const std::string& message) { return error(at, message); };
+    std::vector<DefineRule> effectDefines;
+    if (root.contains("defines")) POSTFX_TRY(parseDefineRules(root["defines"], "/defines", e, effectDefines, located));
     for (size_t i = 0; i < e.passes.size(); ++i) {
       const std::string pp = "/passes/" + std::to_string(i);
       const json& pj = root["passes"][i];
       PassDescription& pass = e.passes[i];
+      pass.defines = effectDefines;
+      if (!pass.formatParam.empty()) {
+        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.formatParam; });
+        const bool formats = it != e.params.end() && it->type == ParamType::Enum &&
+                             std::all_of(it->choices.begin(), it->choices.end(), [](const std::string& c) { return parseFormat(c).has_value(); });
+        if (!formats) return error(pp + "/format/param", "format names '" + pass.formatParam + "', which is not an enum whose choices are formats");
+        pass.format = parseFormat(it->choices[size_t(it->defaultValue[0])]);
+      }
+      if (pj.contains("defines")) POSTFX_TRY(parseDefineRules(pj["defines"], pp + "/defines", e, pass.defines, located));
       if (pj.contains("skip_when")) {
         auto c = conditions(pj["skip_when"], pp + "/skip_when", e);
         if (!c) return c.error();

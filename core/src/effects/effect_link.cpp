@@ -28,12 +28,69 @@ Error bindingError(const PassDescription& pass, const std::string& message) {
 
 }  // namespace
 
+Result<CompiledPass> linkPass(const EffectDescription& desc, size_t p, CompiledShader shader,
+                              std::vector<ShaderDefine> defines, std::vector<bool>* paramUsed) {
+  const PassDescription& pass = desc.passes[p];
+  CompiledPass cp;
+  cp.desc = pass;
+  cp.defines = std::move(defines);
+  cp.sourcePath = shader.dependencies.empty() ? pass.shader : shader.dependencies.front();
+  cp.sourceText = std::move(shader.source);
+  cp.spirv = std::move(shader.spirv);
+  cp.reflection = std::move(shader.reflection);
+  cp.paramSlots.assign(desc.params.size(), UniformSlot{});
+  cp.reservedSlots.assign(std::size(kReservedUniforms), UniformSlot{});
+  for (const UniformMember& m : cp.reflection.uniforms) {
+    bool matched = false;
+    for (size_t r = 0; r < std::size(kReservedUniforms); ++r) {
+      if (m.name != kReservedUniforms[r].name) continue;
+      if (m.type != kReservedUniforms[r].type)
+        return bindingError(pass, "cbuffer member '" + m.name + "' has the wrong type for a reserved uniform");
+      cp.reservedSlots[r] = {int32_t(m.offset), m.type};
+      matched = true;
+    }
+    for (size_t i = 0; i < desc.params.size() && !matched; ++i) {
+      if (m.name != desc.params[i].name) continue;
+      if (!compatible(desc.params[i].type, m.type))
+        return bindingError(pass, "cbuffer member '" + m.name + "' does not match parameter type " +
+                                      std::string(toString(desc.params[i].type)));
+      cp.paramSlots[i] = {int32_t(m.offset), m.type, m.matrixRowsContiguous};
+      if (paramUsed) (*paramUsed)[i] = true;
+      matched = true;
+    }
+    if (!matched)
+      return bindingError(pass, "cbuffer member '" + m.name + "' in '" + pass.shader +
+                                    "' is neither a parameter of the effect nor a reserved pfx_ uniform");
+  }
+  if (cp.reflection.textureSlots > pass.inputs.size())
+    return bindingError(pass, "'" + pass.shader + "' samples register(t" +
+                                  std::to_string(cp.reflection.textureSlots - 1) + ") but the pass declares " +
+                                  std::to_string(pass.inputs.size()) + " input(s)");
+  for (const PassInputDesc& in : pass.inputs) {
+    InputSource source;
+    bool found = in.source == "input";
+    if (in.source == "previous") source = {InputSource::Kind::Previous, uint32_t(desc.passes.size() - 1)}, found = true;
+    for (size_t k = 0; k < desc.passes.size() && !found; ++k)
+      if (in.source == "previous:" + desc.passes[k].name) source = {InputSource::Kind::Previous, uint32_t(k)}, found = true;
+    for (size_t k = 0; k < p && !found; ++k)
+      if (desc.passes[k].name == in.source) { source = {InputSource::Kind::Pass, uint32_t(k)}; found = true; }
+    for (size_t r = 0; r < desc.resources.size() && !found; ++r)
+      if (desc.resources[r].name == in.source) { source = {InputSource::Kind::Resource, uint32_t(r)}; found = true; }
+    for (size_t s = 0; s < std::size(kSceneSources) && !found; ++s)
+      if (in.source == kSceneSources[s]) { source = {InputSource::Kind::Scene, uint32_t(s)}; found = true; }
+    if (!found) return bindingError(pass, "input '" + in.source + "' names nothing before this pass");
+    cp.inputSources.push_back(source);
+  }
+  return cp;
+}
+
 Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription desc,
                                                            std::vector<CompiledShader> shaders) {
   if (shaders.size() != desc.passes.size())
     return makeError(ErrorCode::InvalidArgument, "one compiled shader per pass expected");
   auto def = std::make_shared<EffectDefinition>();
   std::vector<bool> paramUsed(desc.params.size(), false);
+  const std::vector<ParamComponents> defaults = defaultValues(desc);
   for (const auto& r : desc.resources) {
     const Generator* g = findGenerator(r.generator);
     if (!g) return makeError(ErrorCode::ParseError, "resource '" + r.name + "': unknown generator '" + r.generator + "'", {desc.path, 0, 0});
@@ -48,58 +105,11 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
     }
   }
   for (size_t p = 0; p < desc.passes.size(); ++p) {
-    const PassDescription& pass = desc.passes[p];
-    CompiledPass cp;
-    cp.desc = pass;
-    cp.sourcePath = shaders[p].dependencies.empty() ? pass.shader : shaders[p].dependencies.front();
-    cp.sourceText = shaders[p].source;
-    cp.spirv = std::move(shaders[p].spirv);
-    cp.reflection = std::move(shaders[p].reflection);
-    cp.paramSlots.assign(desc.params.size(), UniformSlot{});
-    cp.reservedSlots.assign(std::size(kReservedUniforms), UniformSlot{});
-    for (const UniformMember& m : cp.reflection.uniforms) {
-      bool matched = false;
-      for (size_t r = 0; r < std::size(kReservedUniforms); ++r) {
-        if (m.name != kReservedUniforms[r].name) continue;
-        if (m.type != kReservedUniforms[r].type)
-          return bindingError(pass, "cbuffer member '" + m.name + "' has the wrong type for a reserved uniform");
-        cp.reservedSlots[r] = {int32_t(m.offset), m.type};
-        matched = true;
-      }
-      for (size_t i = 0; i < desc.params.size() && !matched; ++i) {
-        if (m.name != desc.params[i].name) continue;
-        if (!compatible(desc.params[i].type, m.type))
-          return bindingError(pass, "cbuffer member '" + m.name + "' does not match parameter type " +
-                                        std::string(toString(desc.params[i].type)));
-        cp.paramSlots[i] = {int32_t(m.offset), m.type, m.matrixRowsContiguous};
-        paramUsed[i] = true;
-        matched = true;
-      }
-      if (!matched)
-        return bindingError(pass, "cbuffer member '" + m.name + "' in '" + pass.shader +
-                                      "' is neither a parameter of the effect nor a reserved pfx_ uniform");
-    }
-    if (cp.reflection.textureSlots > pass.inputs.size())
-      return bindingError(pass, "'" + pass.shader + "' samples register(t" +
-                                    std::to_string(cp.reflection.textureSlots - 1) + ") but the pass declares " +
-                                    std::to_string(pass.inputs.size()) + " input(s)");
-    for (const PassInputDesc& in : pass.inputs) {
-      InputSource source;
-      bool found = in.source == "input";
-      if (in.source == "previous") source = {InputSource::Kind::Previous, uint32_t(desc.passes.size() - 1)}, found = true;
-      for (size_t k = 0; k < desc.passes.size() && !found; ++k)
-        if (in.source == "previous:" + desc.passes[k].name) source = {InputSource::Kind::Previous, uint32_t(k)}, found = true;
-      for (size_t k = 0; k < p && !found; ++k)
-        if (desc.passes[k].name == in.source) { source = {InputSource::Kind::Pass, uint32_t(k)}; found = true; }
-      for (size_t r = 0; r < desc.resources.size() && !found; ++r)
-        if (desc.resources[r].name == in.source) { source = {InputSource::Kind::Resource, uint32_t(r)}; found = true; }
-      for (size_t s = 0; s < std::size(kSceneSources) && !found; ++s)
-        if (in.source == kSceneSources[s]) { source = {InputSource::Kind::Scene, uint32_t(s)}; found = true; }
-      if (!found) return bindingError(pass, "input '" + in.source + "' names nothing before this pass");
-      cp.inputSources.push_back(source);
-    }
-    def->passes.push_back(std::move(cp));
-    for (auto& d : shaders[p].dependencies) def->dependencies.push_back(std::move(d));
+    std::vector<std::string> deps = shaders[p].dependencies;
+    auto cp = linkPass(desc, p, std::move(shaders[p]), passDefines(desc, desc.passes[p], defaults), &paramUsed);
+    if (!cp) return cp.error();
+    def->passes.push_back(std::move(*cp));
+    for (auto& d : deps) def->dependencies.push_back(std::move(d));
   }
   // Parameters the plan reads (conditions, divided sizes) are used too.
   auto markNamed = [&](const std::string& name) {
@@ -112,11 +122,14 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
     if (pass.size.kind == SizeRule::Kind::DivideBy) markNamed(pass.size.divideBy);
     if (!pass.repeat.maxParam.empty()) markNamed(pass.repeat.maxParam);
     if (!pass.repeat.checkEveryParam.empty()) markNamed(pass.repeat.checkEveryParam);
+    if (!pass.formatParam.empty()) markNamed(pass.formatParam);
+    for (const DefineRule& rule : pass.defines)
+      if (rule.kind == DefineRule::Kind::Param) markNamed(rule.source);
   }
   for (size_t i = 0; i < desc.params.size(); ++i)
     if (!paramUsed[i])
       return makeError(ErrorCode::BindingError,
-                       "parameter '" + desc.params[i].name + "' is not a cbuffer member of any pass",
+                       "parameter '" + desc.params[i].name + "' is not a cbuffer member of any pass (nor a define)",
                        {desc.path, 0, 0});
   def->desc = std::move(desc);
   return std::shared_ptr<const EffectDefinition>(std::move(def));

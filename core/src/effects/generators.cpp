@@ -34,24 +34,45 @@ void sepiaLut(const EffectDescription& e, const ResourceDesc&, std::span<const P
 
 constexpr const char* kGaussianParams[] = {"sigma", "quality", "sampling"};
 
-// Gaussian tap table (layout in generators.hpp). All arithmetic in double;
-// the table is stored as fp32 (the effect declares its resource rgba32f).
-void gaussianTaps(const EffectDescription& e, const ResourceDesc&, std::span<const ParamComponents> values,
-                  std::span<float> rgba) {
+// The kernel the gaussian_taps table holds for these values: σ in pixels of
+// the pass (after the downsample factor), radius and sampling.
+struct GaussianKernel {
+  double sigma = 0;
+  size_t radius = 0;
+  bool linear = false;
+};
+GaussianKernel gaussianKernel(const EffectDescription& e, std::span<const ParamComponents> values, size_t width) {
   // With an optional "downsample" parameter (enum of factors) the blur runs
   // at 1/factor resolution, so the kernel shrinks by the same factor.
   const int downsample = paramIndex(e, "downsample");
   const double factor =
       downsample < 0 ? 1.0 : std::strtod(e.params[size_t(downsample)].choices[size_t(values[size_t(downsample)][0])].c_str(), nullptr);
-  const double sigma = values[size_t(paramIndex(e, "sigma"))][0] / factor;
+  GaussianKernel g;
+  g.sigma = values[size_t(paramIndex(e, "sigma"))][0] / factor;
   const double k = values[size_t(paramIndex(e, "quality"))][0] == 0 ? 3.0 : 4.0;
-  const bool linear = values[size_t(paramIndex(e, "sampling"))][0] != 0;
-  const size_t width = rgba.size() / 4;
-  std::fill(rgba.begin(), rgba.end(), 0.0f);
+  g.linear = values[size_t(paramIndex(e, "sampling"))][0] != 0;
   // Radius ceil(k·σ); σ below 1e-3 is the identity. A table too narrow for
   // the radius truncates it (the built-in's width fits σ = 64 at 4σ).
-  const size_t maxRadius = linear ? 2 * (width - 1) : width - 1;
-  const size_t radius = sigma < 1e-3 ? 0 : std::min(size_t(std::ceil(k * sigma)), maxRadius);
+  const size_t maxRadius = g.linear ? 2 * (width - 1) : width - 1;
+  g.radius = g.sigma < 1e-3 ? 0 : std::min(size_t(std::ceil(k * g.sigma)), maxRadius);
+  return g;
+}
+
+uint32_t gaussianEntries(const EffectDescription& e, const ResourceDesc& r, std::span<const ParamComponents> values) {
+  const GaussianKernel g = gaussianKernel(e, values, r.width);
+  return uint32_t(1 + (g.linear ? (g.radius + 1) / 2 : g.radius));
+}
+
+// Gaussian tap table (layout in generators.hpp). All arithmetic in double;
+// the table is stored as fp32 (the effect declares its resource rgba32f).
+void gaussianTaps(const EffectDescription& e, const ResourceDesc&, std::span<const ParamComponents> values,
+                  std::span<float> rgba) {
+  const size_t width = rgba.size() / 4;
+  std::fill(rgba.begin(), rgba.end(), 0.0f);
+  const GaussianKernel g = gaussianKernel(e, values, width);
+  const double sigma = g.sigma;
+  const size_t radius = g.radius;
+  const bool linear = g.linear;
   // exp(-i²/2σ²) relative to the centre (g[0] = 1, so the sum never
   // underflows), normalised by the truncated sum.
   std::vector<double> w(radius + 2, 0.0);  // w[radius + 1] = 0 pads the last pair
@@ -124,7 +145,7 @@ void texelMap(const EffectDescription&, const ResourceDesc& r, std::span<const P
 
 const Generator kGenerators[] = {
     {"sepia_tone", kSepiaParams, sepiaLut},
-    {"gaussian_taps", kGaussianParams, gaussianTaps},
+    {"gaussian_taps", kGaussianParams, gaussianTaps, false, false, gaussianEntries},
     {"cel_steps", kCelParams, celSteps},
     {"noise", {}, noiseMap, true, true},
     {"perturbation", {}, perturbationMap, true, true},

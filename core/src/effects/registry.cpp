@@ -133,6 +133,7 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
     stamps.push_back(std::move(s));
   };
   std::vector<CompiledShader> shaders;
+  const std::vector<ParamComponents> defaults = defaultValues(*desc);
   for (const PassDescription& pass : desc->passes) {
     const fs::path shaderPath = path.parent_path() / pass.shader;
     auto source = readStamped(shaderPath);
@@ -141,7 +142,9 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
                        "pass '" + pass.name + "': shader '" + shaderPath.string() + "' does not exist", pass.where);
     addStamp(std::move(source->stamp));
     ShaderSource src{shaderPath.string(), std::move(source->text), pass.language, ShaderStage::Fragment, pass.entry};
-    auto compiled = shaders_.compile(src);
+    CompileOptions options;
+    options.defines = passDefines(*desc, pass, defaults);
+    auto compiled = shaders_.compile(src, options);
     if (!compiled) return compiled.error();
     for (FileStamp& s : compiled->includeStamps) addStamp(std::move(s));
     shaders.push_back(std::move(compiled->shader));

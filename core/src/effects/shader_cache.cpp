@@ -139,7 +139,9 @@ uint64_t ShaderCache::keyOf(const ShaderSource& source, const CompileOptions& op
   h = mix(h, source.text);
   const char flags[3] = {char(source.language), char(source.stage), char(options.optimize)};
   h = mix(h, std::string_view(flags, sizeof flags));
-  return mix(h, source.entry);
+  h = mix(h, source.entry);
+  for (const ShaderDefine& d : options.defines) h = mix(mix(h, d.name), d.value);
+  return h;
 }
 
 fs::path ShaderCache::diskPath(uint64_t key) const {

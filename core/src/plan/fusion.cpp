@@ -41,7 +41,7 @@ const std::string kIncludePrefix = "pfx-fused-effect:";
 
 }  // namespace
 
-Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& defs) {
+Result<FusionSource> fusedSource(const std::vector<FusionPart>& parts) {
   struct Decl {
     std::string name;
     UniformType type;
@@ -51,9 +51,9 @@ Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& def
   textures << "Texture2D pfx_fused_input : register(t0);\nSamplerState pfx_sampler : register(s0);\n";
   uint32_t slot = 1;
   std::vector<std::pair<std::string, std::string>> sources;  // path, text
-  for (size_t k = 0; k < defs.size(); ++k) {
-    const EffectDefinition& d = *defs[k];
-    const CompiledPass& cp = d.passes.front();
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const EffectDefinition& d = *parts[k].def;
+    const CompiledPass& cp = *parts[k].pass;
     const std::string prefix = "f" + std::to_string(k) + "_";
     std::vector<std::string> renamed;
     for (const UniformMember& m : cp.reflection.uniforms) {
@@ -74,8 +74,10 @@ Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& def
     renamed.push_back(d.desc.perPixelFunction);
     body << "// " << d.desc.name << "\n";
     for (const auto& n : renamed) body << "#define " << n << " " << prefix << n << "\n";
+    for (const ShaderDefine& v : cp.defines) body << "#define " << v.name << " " << v.value << "\n";
     body << "#include \"" << kIncludePrefix << k << "\"\n";
     for (const auto& n : renamed) body << "#undef " << n << "\n";
+    for (const ShaderDefine& v : cp.defines) body << "#undef " << v.name << "\n";
     sources.emplace_back(cp.sourcePath, cp.sourceText);
   }
   std::stable_sort(members.begin(), members.end(),
@@ -91,8 +93,8 @@ Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& def
   out << textures.str() << body.str()
       << "float4 main(float4 position : SV_Position) : SV_Target {\n"
       << "  float4 c = pfx_fused_input.Load(int3(position.xy, 0));\n";
-  for (size_t k = 0; k < defs.size(); ++k)
-    out << "  c = f" << k << "_" << defs[k]->desc.perPixelFunction << "(c);\n";
+  for (size_t k = 0; k < parts.size(); ++k)
+    out << "  c = f" << k << "_" << parts[k].def->desc.perPixelFunction << "(c);\n";
   out << "  return c;\n}\n";
 
   FusionSource fs;
@@ -118,11 +120,14 @@ void FusionCache::dropStale(std::span<const EffectState> live) {
   });
 }
 
-Result<std::shared_ptr<const FusedShader>> FusionCache::get(const std::vector<const EffectDefinition*>& defs,
+Result<std::shared_ptr<const FusedShader>> FusionCache::get(const std::vector<FusionPart>& parts,
                                                             const ShaderCompiler& compile) {
+  std::vector<const EffectDefinition*> defs;
+  std::vector<std::vector<ShaderDefine>> defines;
+  for (const FusionPart& part : parts) defs.push_back(part.def), defines.push_back(part.pass->defines);
   for (const auto& f : shaders_)
-    if (f->defs == defs) return f;
-  auto source = fusedSource(defs);
+    if (f->defs == defs && f->defines == defines) return f;
+  auto source = fusedSource(parts);
   if (!source) return source.error();
   std::string label = "<fused:";
   for (size_t k = 0; k < defs.size(); ++k) label += (k ? "+" : "") + defs[k]->desc.name;
@@ -133,6 +138,7 @@ Result<std::shared_ptr<const FusedShader>> FusionCache::get(const std::vector<co
   if (!compiled) return compiled.error();
   auto fp = std::make_shared<FusedShader>();
   fp->defs = defs;
+  fp->defines = std::move(defines);
   fp->shader = std::move(*compiled);
   for (const UniformMember& m : fp->shader.reflection.uniforms) {
     FusedShader::Member member;
@@ -152,8 +158,8 @@ Result<std::shared_ptr<const FusedShader>> FusionCache::get(const std::vector<co
       return makeError(ErrorCode::BindingError, "fused pass " + label + ": cbuffer member '" + m.name + "' maps to nothing");
     fp->members.push_back(member);
   }
-  for (size_t k = 0; k < defs.size(); ++k) {
-    const CompiledPass& cp = defs[k]->passes.front();
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const CompiledPass& cp = *parts[k].pass;
     for (size_t j = 1; j < cp.inputSources.size() && j < cp.reflection.textureNames.size(); ++j)
       if (!cp.reflection.textureNames[j].empty())
         fp->resources.push_back({uint32_t(k), cp.inputSources[j].index, cp.desc.inputs[j].filter});

@@ -6,7 +6,8 @@
 // f<k>_<name> (reserved pfx_ members once), the input at t0 and each effect's
 // resources after it (renamed the same way), includes each effect's shader
 // with #defines mapping its names to the renamed ones, and calls the
-// functions in chain order. The result equals running the effects apart up to
+// functions in chain order; an effect's variant defines (DefineRule) are set
+// around its include and undefined after it. The result equals running the effects apart up to
 // the fp16 intermediate they no longer round through.
 #pragma once
 
@@ -27,9 +28,18 @@ namespace postfx {
 // a fused pass compiled before, in memory or on disk, compiles nothing).
 using ShaderCompiler = std::function<Result<CompiledShader>(const ShaderSource&, const CompileOptions&)>;
 
+// One effect of a fused run: its definition and its pass as the plan chose
+// it (the definition's own, or a variant: plan/variants.hpp), whose defines
+// the generated source sets around the effect's code.
+struct FusionPart {
+  const EffectDefinition* def = nullptr;
+  const CompiledPass* pass = nullptr;
+};
+
 // A compiled fused pass: its shader and where its uniforms and textures come from.
 struct FusedShader {
   std::vector<const EffectDefinition*> defs;  // in order (identity only: never read after a plan)
+  std::vector<std::vector<ShaderDefine>> defines;  // per effect, the variant fused
   CompiledShader shader;
   // Per cbuffer member of the fused shader: which effect (position in the
   // group) and parameter it carries, or a reserved uniform.
@@ -53,15 +63,15 @@ struct FusionSource {
   std::string text;
   IncludeResolver resolve;
 };
-Result<FusionSource> fusedSource(const std::vector<const EffectDefinition*>& defs);
+Result<FusionSource> fusedSource(const std::vector<FusionPart>& parts);
 
 // The fused shaders a chain made, kept across plans (a replan after a
 // parameter change reuses them).
 class FusionCache {
  public:
-  // The fused shader for `defs` (in order): the one made before, or compiled now.
-  Result<std::shared_ptr<const FusedShader>> get(const std::vector<const EffectDefinition*>& defs,
-                                                 const ShaderCompiler& compile);
+  // The fused shader for `parts` (in order): the one made before for the
+  // same definitions and variants, or compiled now.
+  Result<std::shared_ptr<const FusedShader>> get(const std::vector<FusionPart>& parts, const ShaderCompiler& compile);
   // Forgets the shaders of definitions none of `live` uses any more.
   void dropStale(std::span<const EffectState> live);
 

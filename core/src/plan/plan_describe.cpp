@@ -14,7 +14,7 @@ std::string Plan::describe() const {
       << (inputs.previousFrames ? ", previous frames (kept by the chain)" : "") << "\n";
   for (size_t i = 0; i < passes.size(); ++i) {
     const PlanPass& p = passes[i];
-    out << "  pass " << i << ": " << p.label << " → " << p.output.width << "x" << p.output.height << " "
+    out << "  pass " << i << ": " << p.label << (p.variant.empty() ? "" : " [" + p.variant + "]") << " → " << p.output.width << "x" << p.output.height << " "
         << toString(p.output.format)
         << (p.target == -1 ? " (output)" : p.target == -2 ? " (history)" : " (target " + std::to_string(p.target) + ")");
     if (p.pingTarget >= 0) {

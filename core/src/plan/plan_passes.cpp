@@ -17,12 +17,14 @@ uint32_t scaled(uint32_t size, double scale) {
 // Plans the units one after another; `current` is what the next unit reads.
 class PassPlanner {
  public:
-  PassPlanner(const ChainSnapshot& chain, Program& program, std::vector<TextureDesc>& valueDesc)
-      : chain_(chain), program_(program), plan_(program.plan), valueDesc_(valueDesc),
+  PassPlanner(const ChainSnapshot& chain, Program& program, std::vector<TextureDesc>& valueDesc,
+              VariantCache& variants, const ShaderCompiler& compile)
+      : chain_(chain), program_(program), plan_(program.plan), valueDesc_(valueDesc), variants_(variants),
+        compile_(compile),
         currentDesc_(program.input),
         outputFormat_(chain.options.outputFormat.value_or(program.input.format)) {}
 
-  Status fusedUnit(const Unit& unit, bool lastUnit, FusionCache& fusion, const ShaderCompiler& compile);
+  Status fusedUnit(const Unit& unit, bool lastUnit, FusionCache& fusion);
   Status effectUnit(uint32_t instance, bool lastUnit);
 
  private:
@@ -45,6 +47,8 @@ class PassPlanner {
   Program& program_;
   Plan& plan_;
   std::vector<TextureDesc>& valueDesc_;
+  VariantCache& variants_;
+  const ShaderCompiler& compile_;
   ExecInput current_{ExecInput::Kind::ChainInput, 0, 0, Filter::Nearest};
   TextureDesc currentDesc_;
   const Format outputFormat_;
@@ -74,10 +78,14 @@ TextureDesc PassPlanner::descOf(const ExecInput& in, const EffectState& effect) 
   return program_.input;
 }
 
-Status PassPlanner::fusedUnit(const Unit& unit, bool lastUnit, FusionCache& fusion, const ShaderCompiler& compile) {
-  std::vector<const EffectDefinition*> defs;
-  for (uint32_t i : unit.instances) defs.push_back(chain_.effects[i].def);
-  auto fused = fusion.get(defs, compile);
+Status PassPlanner::fusedUnit(const Unit& unit, bool lastUnit, FusionCache& fusion) {
+  std::vector<FusionPart> parts;
+  for (uint32_t i : unit.instances) {
+    auto choice = variants_.choose(chain_.effects[i], 0, compile_);
+    if (!choice) return choice.error();
+    parts.push_back({chain_.effects[i].def, choice->pass});
+  }
+  auto fused = fusion.get(parts, compile_);
   if (!fused) return fused.error();
   const FusedShader& fp = **fused;
   ExecPass ep;
@@ -218,13 +226,16 @@ TextureDesc PassPlanner::sizeOf(const EffectState& effect, size_t p, const Textu
 
 Status PassPlanner::planPass(uint32_t ii, size_t p, bool lastUnit, EffectPasses& ep) {
   const EffectState& effect = chain_.effects[ii];
-  const CompiledPass& cp = effect.def->passes[p];
+  auto choice = variants_.choose(effect, p, compile_);  // the variant its parameters select
+  if (!choice) return choice.error();
+  const CompiledPass& cp = *choice->pass;
   // What the effect reads as its input: the unit's input, unchanged while its passes are planned.
   const ExecInput effectInputRef = current_;
   const TextureDesc effectInput = currentDesc_;
   ExecPass pass;
   pass.instance = ii;
   pass.pass = uint32_t(p);
+  pass.variant = choice->variant;
   for (size_t k = 0; k < cp.inputSources.size(); ++k) {
     const InputSource& s = cp.inputSources[k];
     ExecInput in;
@@ -249,7 +260,7 @@ Status PassPlanner::planPass(uint32_t ii, size_t p, bool lastUnit, EffectPasses&
   TextureDesc out = sizeOf(effect, p, first, ep, effectInput);
   out.format = (last && lastUnit) ? outputFormat_
                : last             ? chain_.options.intermediateFormat
-                                  : cp.desc.format.value_or(chain_.options.intermediateFormat);
+                                  : passFormat(effect, cp.desc).value_or(chain_.options.intermediateFormat);
   pass.output = out;
   pass.inputSize = first;
   for (size_t i = 0; i < effect.def->desc.params.size(); ++i)
@@ -259,6 +270,9 @@ Status PassPlanner::planPass(uint32_t ii, size_t p, bool lastUnit, EffectPasses&
   pass.uniformBytes = cp.reflection.uniformBytes;
   PlanPass pp;
   pp.label = effect.def->desc.name + "." + cp.desc.name;
+  for (const ShaderDefine& d : cp.defines)  // the rules' values (not an enum's NAME_<choice> constants)
+    if (std::any_of(cp.desc.defines.begin(), cp.desc.defines.end(), [&](const DefineRule& r) { return r.name == d.name; }))
+      pp.variant += (pp.variant.empty() ? "" : " ") + d.name + "=" + d.value;
   POSTFX_TRY(repeatRule(effect, cp, last, pass, pp));
   pp.effects.push_back(effect.handle);
   ep.out[p] = {ExecInput::Kind::Value, addValue(std::move(pass), std::move(pp)), 0, Filter::Nearest};
@@ -298,11 +312,12 @@ Status PassPlanner::repeatRule(const EffectState& effect, const CompiledPass& cp
 }  // namespace
 
 Status planPasses(const ChainSnapshot& chain, const std::vector<Unit>& units, Program& program,
-                  std::vector<TextureDesc>& valueDesc, FusionCache& fusion, const ShaderCompiler& compile) {
-  PassPlanner planner(chain, program, valueDesc);
+                  std::vector<TextureDesc>& valueDesc, FusionCache& fusion, VariantCache& variants,
+                  const ShaderCompiler& compile) {
+  PassPlanner planner(chain, program, valueDesc, variants, compile);
   for (size_t u = 0; u < units.size(); ++u) {
     const bool lastUnit = u + 1 == units.size();
-    if (units[u].instances.size() > 1) POSTFX_TRY(planner.fusedUnit(units[u], lastUnit, fusion, compile));
+    if (units[u].instances.size() > 1) POSTFX_TRY(planner.fusedUnit(units[u], lastUnit, fusion));
     else POSTFX_TRY(planner.effectUnit(units[u].instances.front(), lastUnit));
   }
   return okStatus();

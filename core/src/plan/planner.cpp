@@ -3,15 +3,17 @@
 namespace postfx {
 
 Result<std::unique_ptr<Program>> planProgram(const ChainSnapshot& chain, const TextureDesc& input,
-                                             FusionCache& fusion, const ShaderCompiler& compile) {
+                                             FusionCache& fusion, VariantCache& variants,
+                                             const ShaderCompiler& compile) {
   auto program = std::make_unique<Program>();
   program->input = input;
   program->needsScene.assign(std::size(kSceneSources), 0);
   Plan& plan = program->plan;
   fusion.dropStale(chain.effects);
+  variants.dropStale(chain.effects);
   const std::vector<Unit> units = groupForFusion(chain, cullEffects(chain, plan));
   std::vector<TextureDesc> valueDesc;
-  if (!units.empty()) POSTFX_TRY(planPasses(chain, units, *program, valueDesc, fusion, compile));
+  if (!units.empty()) POSTFX_TRY(planPasses(chain, units, *program, valueDesc, fusion, variants, compile));
   if (units.empty() || program->passthrough || program->passes.empty()) {
     program->passthrough = true;
     program->passes.clear();

@@ -1,7 +1,8 @@
 // The planner: a pure function from a snapshot of the chain (its effects with
 // their parameter values, the options) and an input description to the
 // program the executor runs. It calls no Device; the only thing it may do
-// besides computing is compile a fused pass (through the compiler it is given).
+// besides computing is compile a fused pass or a pass variant (through the
+// compiler it is given).
 //
 // Stages, each its own file, in the order they run:
 //   1. plan_units.cpp     culling (disabled, identity) and fusion grouping → units
@@ -18,6 +19,7 @@
 #include "plan/effect_state.hpp"
 #include "plan/fusion.hpp"
 #include "plan/program.hpp"
+#include "plan/variants.hpp"
 
 namespace postfx {
 
@@ -28,9 +30,11 @@ struct ChainSnapshot {
   uint32_t compilations = 0;             // copied into Plan::compilations
 };
 
-// The compiler is used for fused passes not in `fusion` yet.
+// The compiler is used for fused passes not in `fusion` and pass variants
+// not in `variants` yet.
 Result<std::unique_ptr<Program>> planProgram(const ChainSnapshot& chain, const TextureDesc& input,
-                                             FusionCache& fusion, const ShaderCompiler& compile);
+                                             FusionCache& fusion, VariantCache& variants,
+                                             const ShaderCompiler& compile);
 
 // ---- The stages (shared by planner.cpp and the stage files only) ----
 
@@ -45,7 +49,8 @@ std::vector<Unit> groupForFusion(const ChainSnapshot& chain, const std::vector<u
 // Stage 2: appends the units' passes to `program` (values, plan passes);
 // returns with program.passthrough set when nothing is left to run.
 Status planPasses(const ChainSnapshot& chain, const std::vector<Unit>& units, Program& program,
-                  std::vector<TextureDesc>& valueDesc, FusionCache& fusion, const ShaderCompiler& compile);
+                  std::vector<TextureDesc>& valueDesc, FusionCache& fusion, VariantCache& variants,
+                  const ShaderCompiler& compile);
 // Stage 3: scene inputs, lifetimes, targets and histories.
 void planTargets(const ChainSnapshot& chain, Program& program, const std::vector<TextureDesc>& valueDesc);
 

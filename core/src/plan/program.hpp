@@ -39,6 +39,9 @@ struct ExecPass {
   uint32_t instance = 0;   // the first, for fused passes
   uint32_t pass = 0;       // pass within the instance (unfused)
   int32_t fused = -1;      // index into Program::fused, or -1
+  // The pass compiled for other defines than its definition's (plan/variants.hpp);
+  // null: the definition's own pass.
+  std::shared_ptr<const CompiledPass> variant;
   TextureDesc output{};
   uint32_t value = 0;      // the value this pass writes
   std::vector<ExecInput> inputs;

@@ -57,6 +57,13 @@ class Executor {
     std::shared_ptr<const FusedShader> shader;
     std::array<PipelineHandle, 4> pipelines{};
   };
+  // A pass variant's pipelines (plan/variants.hpp), kept while the chain's
+  // variant cache holds the variant, so switching back to it creates nothing.
+  struct VariantPipelines {
+    std::weak_ptr<const CompiledPass> variant;
+    const CompiledPass* key = nullptr;
+    std::array<PipelineHandle, 4> pipelines{};
+  };
   // Per pass of the realised program: its pipeline and per-frame scratch.
   struct PassState {
     PipelineHandle pipeline;
@@ -66,6 +73,9 @@ class Executor {
 
   Status prepareResources(EffectInstance& instance);
   Result<PipelineHandle> pipelineFor(EffectInstance& instance, size_t pass, Format format);
+  Result<PipelineHandle> variantPipeline(const EffectInstance& instance, const std::shared_ptr<const CompiledPass>& variant,
+                                         Format format);
+  Result<PipelineHandle> createPassPipeline(const EffectInstance& instance, const CompiledPass& pass, Format format);
   Result<PipelineHandle> fusedPipeline(const std::shared_ptr<const FusedShader>& shader, Format format,
                                        uint32_t textureCount);
   Status realiseHistories(const Program& program, Effects effects);
@@ -84,6 +94,7 @@ class Executor {
   PipelineHandle countChangedPipeline_;  // the change detector (made on first use)
   PipelineHandle sumBlocksPipeline_;
   std::vector<FusedPipelines> fused_;
+  std::vector<VariantPipelines> variants_;
 
   // The realised program.
   bool realised_ = false;

@@ -1,4 +1,5 @@
 // The executor's per-effect objects: generated resources and pass pipelines.
+#include <algorithm>
 #include <cstring>
 
 #include "postfx/color.hpp"
@@ -9,6 +10,9 @@ namespace postfx {
 Executor::~Executor() {
   for (auto& f : fused_)
     for (PipelineHandle& h : f.pipelines)
+      if (h) device_.destroyPipeline(h);
+  for (auto& v : variants_)
+    for (PipelineHandle& h : v.pipelines)
       if (h) device_.destroyPipeline(h);
   if (output_) device_.destroyTexture(output_);
   if (countChangedPipeline_) device_.destroyPipeline(countChangedPipeline_);
@@ -49,10 +53,7 @@ Status Executor::prepareResources(EffectInstance& inst) {
   return okStatus();
 }
 
-Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIndex, Format format) {
-  PipelineHandle& slot = inst.objects.pipelines[passIndex][size_t(format)];
-  if (slot) return slot;
-  const CompiledPass& cp = inst.def->passes[passIndex];
+Result<PipelineHandle> Executor::createPassPipeline(const EffectInstance& inst, const CompiledPass& cp, Format format) {
   PipelineDesc desc;
   desc.vertexSpirv = registry_.vertexShader(cp.reflection.readsTexcoord);
   desc.fragmentSpirv = cp.spirv;
@@ -61,7 +62,26 @@ Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIn
   desc.uniformBytes = cp.reflection.uniformBytes;
   desc.targetFormat = format;
   desc.debugName = inst.def->desc.name + "." + cp.desc.name;
-  auto p = device_.createPipeline(desc);
+  return device_.createPipeline(desc);
+}
+
+Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIndex, Format format) {
+  PipelineHandle& slot = inst.objects.pipelines[passIndex][size_t(format)];
+  if (slot) return slot;
+  auto p = createPassPipeline(inst, inst.def->passes[passIndex], format);
+  if (!p) return p.error();
+  slot = *p;
+  return slot;
+}
+
+Result<PipelineHandle> Executor::variantPipeline(const EffectInstance& inst,
+                                                 const std::shared_ptr<const CompiledPass>& variant, Format format) {
+  auto it = std::find_if(variants_.begin(), variants_.end(),
+                         [&](const VariantPipelines& v) { return v.key == variant.get() && !v.variant.expired(); });
+  if (it == variants_.end()) it = variants_.insert(variants_.end(), VariantPipelines{variant, variant.get(), {}});
+  PipelineHandle& slot = it->pipelines[size_t(format)];
+  if (slot) return slot;
+  auto p = createPassPipeline(inst, *variant, format);
   if (!p) return p.error();
   slot = *p;
   return slot;

@@ -98,12 +98,20 @@ Status Executor::realise(const Program& program, Effects effects) {
       if (h) device_.destroyPipeline(h);
     return true;
   });
+  // Variant pipelines whose variant the chain's cache dropped (its effect left).
+  std::erase_if(variants_, [&](VariantPipelines& v) {
+    if (!v.variant.expired()) return false;
+    for (PipelineHandle& h : v.pipelines)
+      if (h) device_.destroyPipeline(h);
+    return true;
+  });
   POSTFX_TRY(realiseHistories(program, effects));
   POSTFX_TRY(realiseOutput(program));
   passes_.assign(program.passes.size(), {});
   for (size_t i = 0; i < program.passes.size(); ++i) {
     const ExecPass& ep = program.passes[i];
     auto p = ep.fused >= 0 ? fusedPipeline(program.fused[size_t(ep.fused)], ep.output.format, uint32_t(ep.inputs.size()))
+             : ep.variant  ? variantPipeline(*effects[ep.instance], ep.variant, ep.output.format)
                            : pipelineFor(*effects[ep.instance], ep.pass, ep.output.format);
     if (!p) return p.error();
     passes_[i].pipeline = *p;
