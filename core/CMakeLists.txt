@@ -28,7 +28,9 @@ add_library(postfx_core_base STATIC
   src/compiler/spirv_reflect.cpp
   src/effects/json_locations.cpp
   src/effects/effect_description.cpp
+  src/effects/effect_json.cpp
   src/effects/effect_link.cpp
+  src/effects/define_rules.cpp
   src/effects/generators.cpp
   src/effects/noise_maps.cpp
   src/effects/param_order.cpp
@@ -40,6 +42,7 @@ add_library(postfx_core_base STATIC
   src/chain/chain.cpp
   src/plan/effect_state.cpp
   src/plan/fusion.cpp
+  src/plan/variants.cpp
   src/plan/planner.cpp
   src/plan/plan_units.cpp
   src/plan/plan_passes.cpp

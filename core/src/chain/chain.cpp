@@ -19,6 +19,7 @@ Error notInChain(EffectHandle effect) {
 
 Chain::Chain(Device& device, Registry& registry, ChainOptions options)
     : registry_(registry), options_(effectiveOptions(options)), fusion_(std::make_unique<FusionCache>()),
+      variants_(std::make_unique<VariantCache>()),
       executor_(std::make_unique<Executor>(device, registry)) {}
 
 Chain::~Chain() {
@@ -156,17 +157,21 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     if (params[i].name != name) continue;
     auto c = checkParam(params[i], value);
     if (!c) return c.error();
-    const ParamComponents before = inst->values[i];
+    const bool changed = inst->values[i] != *c;
+    // Culling, skipping, sizes or the shader variant change: replan.
+    std::vector<ParamComponents> before;  // only for a parameter shaping a counted table
+    if (changed && program_ && shapesCountedTable(*inst->def, i)) before = inst->values;
+    const ParamComponents previous = inst->values[i];
     inst->values[i] = *c;
     if (Status order = checkParamOrder(inst->def->desc, inst->values); !order) {
-      inst->values[i] = before;  // refused without a trace
+      inst->values[i] = previous;  // refused without a trace
       return order;
     }
-    const bool changed = before != *c;
     for (auto& r : inst->objects.resources)  // regenerated before the next frame
       for (const char* p : r.generator->params)
         if (name == p) r.dirty = true;
-    if (changed && planRelevant(*inst->def, i)) invalidate();  // culling, skipping or sizes change
+    if (changed && planRelevant(*inst->def, i)) invalidate();
+    if (!before.empty() && variantChanged(*inst->def, before, inst->values)) invalidate();
     return okStatus();
   }
   return makeError(ErrorCode::UnknownParameter,
@@ -210,14 +215,14 @@ Result<const Program*> Chain::programFor(const TextureDesc& input) {
   std::vector<EffectState> states;
   for (const auto& e : effects_) states.push_back(e->state());
   ChainSnapshot snapshot{states, options_, !RegistryAccess::chainShaders(registry_).countChanged.empty(), 0};
-  // Fused passes compile through the registry's shader cache.
+  // Fused passes and pass variants compile through the registry's shader cache.
   const ShaderCompiler compile = [this](const ShaderSource& source, const CompileOptions& options) {
     const size_t before = registry_.compileStats().compilations;
     auto compiled = RegistryAccess::compileShader(registry_, source, options);
     compilations_ += uint32_t(registry_.compileStats().compilations - before);
     return compiled;
   };
-  auto built = planProgram(snapshot, input, *fusion_, compile);
+  auto built = planProgram(snapshot, input, *fusion_, *variants_, compile);
   if (!built) return built.error();
   (*built)->plan.compilations = compilations_;  // including the fused passes it compiled
   executor_->invalidate();

@@ -8,7 +8,10 @@
 #include <regex>
 #include <set>
 
+#include "effects/define_rules.hpp"
 #include "effects/json_locations.hpp"
+#include "effects/effect_json.hpp"
+#include "effects/param_order.hpp"
 #include "effects/resource_description.hpp"
 #include "postfx/effect.hpp"
 
@@ -197,7 +200,7 @@ class Parser {
 
   Result<PassDescription> pass(const json& v, const std::string& pointer) const {
     if (!v.is_object()) return error(pointer, "a pass must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when", "repeat"}));
+    POSTFX_TRY(onlyKeys(v, pointer, {"name", "shader", "entry", "inputs", "format", "size", "skip_when", "repeat", "defines"}));
     PassDescription p;
     p.where = locations_.at(path_, pointer);
     auto name = string(v, pointer, "name", true);
@@ -217,7 +220,12 @@ class Parser {
     auto entry = string(v, pointer, "entry", false, "main");
     if (!entry) return entry.error();
     p.entry = *entry;
-    if (v.contains("format")) {
+    if (v.contains("format") && v["format"].is_object()) {  // {"param": enum of format names}, checked in effect()
+      POSTFX_TRY(onlyKeys(v["format"], pointer + "/format", {"param"}));
+      auto f = string(v["format"], pointer + "/format", "param", true);
+      if (!f) return f.error();
+      p.formatParam = *f;
+    } else if (v.contains("format")) {
       auto f = string(v, pointer, "format", true);
       if (!f) return f.error();
       p.format = parseFormat(*f);
@@ -323,34 +331,59 @@ class Parser {
     return r;
   }
 
-  // "ordered": [["a", "b"], ...], pairs of scalar float/int parameters whose
-  // defaults already satisfy a <= b.
-  Status orderedPairs(const json& list, EffectDescription& e) const {
-    if (!list.is_array()) return error("/ordered", "'ordered' is an array of [lower, upper] parameter-name pairs");
-    for (size_t i = 0; i < list.size(); ++i) {
-      const std::string op = "/ordered/" + std::to_string(i);
-      const json& pair = list[i];
-      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_string())
-        return error(op, "an ordered pair is [\"lower\", \"upper\"], two parameter names");
-      size_t index[2];
-      for (size_t k = 0; k < 2; ++k) {
-        const std::string name = pair[k].get<std::string>();
-        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == name; });
-        if (it == e.params.end() || (it->type != ParamType::Float && it->type != ParamType::Int))
-          return error(op + "/" + std::to_string(k), "'" + name + "' is not a float or int parameter of this effect");
-        index[k] = size_t(it - e.params.begin());
-      }
-      if (index[0] == index[1]) return error(op, "an ordered pair names two different parameters");
-      if (e.params[index[0]].defaultValue[0] > e.params[index[1]].defaultValue[0])
-        return error(op, "the defaults break the order: " + e.params[index[0]].name + " > " + e.params[index[1]].name);
-      e.ordered.push_back({index[0], index[1]});
+  // The rules of pass i that need the whole effect (parameters, other passes):
+  // defines, a parameter-chosen format, skip_when, repeat, divide_by.
+  Status passRules(const json& pj, const std::string& pp, size_t i, EffectDescription& e,
+                   const std::vector<DefineRule>& effectDefines, const LocatedError& located) const {
+    PassDescription& pass = e.passes[i];
+    pass.defines = effectDefines;
+    if (!pass.formatParam.empty()) {
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.formatParam; });
+      const bool formats = it != e.params.end() && it->type == ParamType::Enum &&
+                           std::all_of(it->choices.begin(), it->choices.end(), [](const std::string& c) { return parseFormat(c).has_value(); });
+      if (!formats) return error(pp + "/format/param", "format names '" + pass.formatParam + "', which is not an enum whose choices are formats");
+      pass.format = parseFormat(it->choices[size_t(it->defaultValue[0])]);
+    }
+    if (pj.contains("defines")) POSTFX_TRY(parseDefineRules(pj["defines"], pp + "/defines", e, pass.defines, located));
+    if (pj.contains("skip_when")) {
+      auto c = conditions(pj["skip_when"], pp + "/skip_when", e);
+      if (!c) return c.error();
+      pass.skipWhen = *c;
+      if (pass.inputs.empty()) return error(pp + "/skip_when", "a skipped pass forwards its first input, and it has none");
+    }
+    if (pj.contains("repeat")) {
+      auto r = repeatRule(pj["repeat"], pp + "/repeat", e);
+      if (!r) return r.error();
+      pass.repeat = *r;
+      if (pass.inputs.empty()) return error(pp + "/repeat", "a repeated pass feeds its output back as its first input, and it has none");
+      if (i + 1 == e.passes.size()) return error(pp + "/repeat", "the effect's last pass cannot be repeated (add a pass that reads it)");
+      for (size_t q = 0; q < e.passes.size(); ++q)
+        for (size_t k = 0; k < e.passes[q].inputs.size(); ++k)
+          if (e.passes[q].inputs[k].source == "previous:" + pass.name)
+            return error("/passes/" + std::to_string(q) + "/inputs/" + std::to_string(k),
+                         "a repeated pass cannot be read as 'previous'");
+    }
+    if (pass.size.kind == SizeRule::Kind::DivideBy) {
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.size.divideBy; });
+      bool numeric = it != e.params.end() && (it->type == ParamType::Int || it->type == ParamType::Enum);
+      if (numeric && it->type == ParamType::Int && it->min[0] < 1) numeric = false;
+      if (numeric && it->type == ParamType::Enum)
+        for (const auto& ch : it->choices) {
+          char* end = nullptr;
+          const double v = std::strtod(ch.c_str(), &end);
+          if (end == ch.c_str() || *end != 0 || !(v >= 1)) numeric = false;
+        }
+      if (!numeric)
+        return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are numbers >= 1");
+      if (pass.inputs.empty()) return error(pp + "/size", "a divided size is relative to the pass's first input, and it has none");
     }
     return okStatus();
   }
 
   Result<EffectDescription> effect(const json& root) const {
     if (!root.is_object()) return error("", "an effect file is a JSON object");
-    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel", "ordered"}));
+    POSTFX_TRY(onlyKeys(root, "", {"name", "description", "parameters", "resources", "passes", "identity_when", "per_pixel",
+                                   "ordered", "defines"}));
     EffectDescription e;
     e.path = path_;
     auto name = string(root, "", "name", true);
@@ -415,49 +448,17 @@ class Parser {
           return error("/passes/" + std::to_string(i) + "/inputs/" + std::to_string(k),
                        "'" + s + "' names no pass of this effect");
       }
-    for (size_t i = 0; i < e.passes.size(); ++i) {
-      const std::string pp = "/passes/" + std::to_string(i);
-      const json& pj = root["passes"][i];
-      PassDescription& pass = e.passes[i];
-      if (pj.contains("skip_when")) {
-        auto c = conditions(pj["skip_when"], pp + "/skip_when", e);
-        if (!c) return c.error();
-        pass.skipWhen = *c;
-        if (pass.inputs.empty()) return error(pp + "/skip_when", "a skipped pass forwards its first input, and it has none");
-      }
-      if (pj.contains("repeat")) {
-        auto r = repeatRule(pj["repeat"], pp + "/repeat", e);
-        if (!r) return r.error();
-        pass.repeat = *r;
-        if (pass.inputs.empty()) return error(pp + "/repeat", "a repeated pass feeds its output back as its first input, and it has none");
-        if (i + 1 == e.passes.size()) return error(pp + "/repeat", "the effect's last pass cannot be repeated (add a pass that reads it)");
-        for (size_t q = 0; q < e.passes.size(); ++q)
-          for (size_t k = 0; k < e.passes[q].inputs.size(); ++k)
-            if (e.passes[q].inputs[k].source == "previous:" + pass.name)
-              return error("/passes/" + std::to_string(q) + "/inputs/" + std::to_string(k),
-                           "a repeated pass cannot be read as 'previous'");
-      }
-      if (pass.size.kind == SizeRule::Kind::DivideBy) {
-        auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.size.divideBy; });
-        bool numeric = it != e.params.end() && (it->type == ParamType::Int || it->type == ParamType::Enum);
-        if (numeric && it->type == ParamType::Int && it->min[0] < 1) numeric = false;
-        if (numeric && it->type == ParamType::Enum)
-          for (const auto& ch : it->choices) {
-            char* end = nullptr;
-            const double v = std::strtod(ch.c_str(), &end);
-            if (end == ch.c_str() || *end != 0 || !(v >= 1)) numeric = false;
-          }
-        if (!numeric)
-          return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are numbers >= 1");
-        if (pass.inputs.empty()) return error(pp + "/size", "a divided size is relative to the pass's first input, and it has none");
-      }
-    }
+    const LocatedError located = [this](const std::string& at, const std::string& message) { return error(at, message); };
+    std::vector<DefineRule> effectDefines;
+    if (root.contains("defines")) POSTFX_TRY(parseDefineRules(root["defines"], "/defines", e, effectDefines, located));
+    for (size_t i = 0; i < e.passes.size(); ++i)
+      POSTFX_TRY(passRules(root["passes"][i], "/passes/" + std::to_string(i), i, e, effectDefines, located));
     if (root.contains("identity_when")) {
       auto c = conditions(root["identity_when"], "/identity_when", e);
       if (!c) return c.error();
       e.identityWhen = *c;
     }
-    if (root.contains("ordered")) POSTFX_TRY(orderedPairs(root["ordered"], e));
+    if (root.contains("ordered")) POSTFX_TRY(parseOrderedPairs(root["ordered"], e, located));
     if (root.contains("per_pixel")) {
       auto f = string(root, "", "per_pixel", true);
       if (!f) return f.error();
@@ -483,59 +484,12 @@ class Parser {
   JsonLocations locations_;
 };
 
-// The offset of the first bracket nested deeper than kMaxEffectJsonDepth,
-// found before the JSON parser (which recurses per level) sees the text.
-std::optional<size_t> tooDeep(const std::string& text) {
-  int depth = 0;
-  bool inString = false, escaped = false;
-  for (size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (inString) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') inString = false;
-    } else if (c == '"') {
-      inString = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxEffectJsonDepth) return i;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return std::nullopt;
-}
-
 }  // namespace
 
 Result<EffectDescription> parseEffectDescription(const std::string& path, const std::string& text) {
-  if (text.size() > kMaxEffectFileBytes)
-    return makeError(ErrorCode::ParseError, "effect file of " + std::to_string(text.size()) + " bytes (at most " +
-                                                std::to_string(kMaxEffectFileBytes) + ")", {path, 0, 0});
-  if (auto at = tooDeep(text))
-    return makeError(ErrorCode::ParseError, "JSON nested deeper than " + std::to_string(kMaxEffectJsonDepth) + " levels",
-                     JsonLocations::fromOffset(path, text, *at));
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto pos = what.find("parse error");
-    what = pos == std::string::npos ? what : what.substr(pos);
-    return makeError(ErrorCode::ParseError, "invalid JSON: " + what,
-                     JsonLocations::fromOffset(path, text, e.byte == 0 ? 0 : e.byte - 1));
-  } catch (const json::exception& e) {  // e.g. out_of_range.406: a number beyond double's range
-    std::string what = e.what();
-    const auto pos = what.find("] ");
-    what = pos == std::string::npos ? what : what.substr(pos + 2);
-    // The message quotes the offending token ("number overflow parsing '1e400'"): locate it.
-    SourceLocation where{path, 0, 0};
-    const auto open = what.find('\''), close = what.rfind('\'');
-    if (open != std::string::npos && close > open)
-      if (const auto at = text.find(what.substr(open + 1, close - open - 1)); at != std::string::npos)
-        where = JsonLocations::fromOffset(path, text, at);
-    return makeError(ErrorCode::ParseError, "invalid JSON: " + what, std::move(where));
-  }
-  return Parser(path, text).effect(root);
+  auto root = parseEffectJson(path, text);
+  if (!root) return root.error();
+  return Parser(path, text).effect(*root);
 }
 
 }  // namespace postfx
