@@ -192,7 +192,7 @@ TEST_P(GaussianBlur, IntermediateFormatIsAnAccuracyKnob) {
           const Difference d = compare(gpu, encode(refPixels, f));
           double mag = 0;
           for (double v : refPixels.rgba) mag = std::max(mag, std::fabs(v));
-          const double sub = sampling() == "linear" ? kLinearSubtexel * range(decode(in)) : 0.0;
+          const double sub = sampling() == "linear" ? kLinearTapsRangeFraction * range(decode(in)) : 0.0;
           if (f == Format::RGBA8_UNORM) EXPECT_LE(d.maxLsb, 1.0 + sub * 255.0) << intermediate << " " << input.id;
           else if (f == Format::RGBA16F) EXPECT_LE(d.maxAbs, sub + 3.0 * halfUlp(mag)) << intermediate << " " << input.id;
           else EXPECT_LE(d.maxAbs, sub + halfUlp(mag) + 1e-5) << intermediate << " " << input.id;

@@ -8,6 +8,8 @@
 #include <iostream>
 
 #include "postfx/chain.hpp"
+#include "postfx/compiler.hpp"
+#include "postfx/effect.hpp"
 #include "postfx/null_device.hpp"
 
 namespace postfx {
