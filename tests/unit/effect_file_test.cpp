@@ -82,8 +82,8 @@ TEST(EffectFile, InputsMustNameSomething) {
 
 // A parameter named like a reserved uniform is a ParseError that says why
 // and points at that name: its line and column are where the key is written
-// (checked on two names at two places). The message itself names the rule
-// ("starting with 'pfx_' are reserved"), the location names the key.
+// (checked on two names at two places), and the message names the parameter
+// and the rule ("starting with 'pfx_' are reserved").
 TEST(EffectFile, ReservedParameterNamesAreRefused) {
   struct Case {
     std::string name, text;
@@ -101,6 +101,7 @@ TEST(EffectFile, ReservedParameterNamesAreRefused) {
     EXPECT_EQ(e.code, ErrorCode::ParseError) << c.name;
     EXPECT_NE(e.message.find("'pfx_'"), std::string::npos) << e.describe();
     EXPECT_NE(e.message.find("reserved"), std::string::npos) << e.describe();
+    EXPECT_NE(e.message.find("parameter '" + c.name + "'"), std::string::npos) << e.describe();
     EXPECT_EQ(e.where.file, "fx/test.pfx") << e.describe();
     // The location is the reserved key itself.
     std::vector<std::string> lines;

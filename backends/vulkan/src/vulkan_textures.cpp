@@ -172,10 +172,12 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
     return fail(detail::vkFailure("vkBindImageMemory", name, r));
   }
   if (Status st = detail::createView(s, t, name); !st) return fail(st.error());
-  // Recorded where the passes that will write it are recorded (the host's
-  // command buffer inside a host frame), so the clear runs before them.
-  auto cmd = s.recordingBuffer();
-  if (!cmd) return fail(cmd.error());
+  // Recorded in postfx's own command buffer, which reaches the queue before
+  // anything that can touch the texture: before postfx's later draws in it,
+  // before an upload (submitted at once), and, inside a host frame, submitted
+  // here, ahead of the host's command buffer.
+  if (Status st = s.beginRecording(); !st) return fail(st.error());
+  VkCommandBuffer* cmd = &s.cmd;
   // Contents zero (transparent black) until uploaded or drawn: fresh memory
   // may hold anything, including the process's heap, and a pass that writes
   // no pixel must not show it (the contract in device.hpp). Then the layout
@@ -189,6 +191,8 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   detail::imageBarrier(*cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_ACCESS_TRANSFER_WRITE_BIT, detail::kUseStages, detail::kReadAccess);
+  if (s.hostCmd != VK_NULL_HANDLE)
+    if (Status st = s.submitAndWait("createTexture"); !st) return fail(st.error());
   s.nameObject(VK_OBJECT_TYPE_IMAGE, detail::handleBits(t.image), name);
   s.textures.emplace(handle.id, t);
   ++s.nextTextureId;

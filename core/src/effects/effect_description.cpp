@@ -88,7 +88,7 @@ class Parser {
     if (!std::regex_match(name, identifier))
       return error(pointer, "parameter name '" + name + "' is not an HLSL identifier");
     if (name.rfind("pfx_", 0) == 0)
-      return error(pointer, "parameter names starting with 'pfx_' are reserved");
+      return error(pointer, "parameter '" + name + "': names starting with 'pfx_' are reserved for the runtime's uniforms");
     if (!v.is_object()) return error(pointer, "parameter '" + name + "' must be an object");
     POSTFX_TRY(onlyKeys(v, pointer, {"type", "default", "min", "max", "choices", "description"}));
     ParamDesc d;
