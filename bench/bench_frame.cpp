@@ -297,13 +297,17 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
   auto record = [](std::vector<double>& v, double t) {
     if (v.size() < v.capacity()) v.push_back(t);  // reserved at preparation: no allocation here
   };
-  // One case frame, then unit frames up to kUnitShare of the case's time.
-  auto sample = [&]() -> Status {
+  // One case frame, timed.
+  auto caseFrame = [&]() -> Status {
     const auto t0 = Clock::now();
     Status st = p.measured->frame();
     const double t = std::chrono::duration<double>(Clock::now() - t0).count();
     caseSeconds += t;
     record(caseFrames, t);
+    return st;
+  };
+  // Unit frames until they add up to kUnitShare of the case's time (at least one).
+  auto unitFramesAfter = [&](Status st) -> Status {
     do {
       const auto u0 = Clock::now();
       if (st) st = p.unit->frame();
@@ -313,20 +317,11 @@ void runCase(benchmark::State& state, const std::string& backendName, const Case
     } while (st && unitSeconds < kUnitShare * caseSeconds);
     return st;
   };
+  auto sample = [&]() -> Status { return unitFramesAfter(caseFrame()); };
   for (auto _ : state) {
-    const auto t0 = Clock::now();
-    Status st = p.measured->frame();
-    const double t = std::chrono::duration<double>(Clock::now() - t0).count();
-    caseSeconds += t;
-    record(caseFrames, t);
+    Status st = caseFrame();
     state.PauseTiming();
-    do {
-      const auto u0 = Clock::now();
-      if (st) st = p.unit->frame();
-      const double u = std::chrono::duration<double>(Clock::now() - u0).count();
-      unitSeconds += u;
-      record(unitFrames, u);
-    } while (st && unitSeconds < kUnitShare * caseSeconds);
+    st = unitFramesAfter(st);
     state.ResumeTiming();
     if (!st) {
       fail(state, c.name + " on " + backendName + ": " + st.error().describe());

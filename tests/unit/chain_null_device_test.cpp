@@ -9,18 +9,10 @@
 
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
+#include "unit/unit_registry.hpp"
 
 namespace postfx {
 namespace {
-
-Registry& registry() {
-  static Registry r = [] {
-    Registry reg = Registry::withBuiltins();
-    reg.addSearchPath(POSTFX_TEST_EFFECTS_DIR);
-    return reg;
-  }();
-  return r;
-}
 
 const TextureDesc k64{64, 48, Format::RGBA8_UNORM};
 
@@ -34,7 +26,7 @@ Plan planOf(Chain& chain, const TextureDesc& desc) {
 
 TEST(ChainOnNullDevice, PlanningCreatesAndDrawsNothing) {
   NullDevice device;
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   ASSERT_TRUE(chain.insert("gaussian_blur").ok());
   ASSERT_TRUE(chain.insert("sepia").ok());
   ASSERT_TRUE(chain.insert("monochrome").ok());
@@ -49,7 +41,7 @@ TEST(ChainOnNullDevice, PlanningCreatesAndDrawsNothing) {
 
 TEST(ChainOnNullDevice, DisabledAndIdentityEffectsAreCulled) {
   NullDevice device;
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   auto blur = chain.insert("gaussian_blur", {{"sigma", 0.0}});
   auto sepia = chain.insert("sepia");
   ASSERT_TRUE(blur.ok() && sepia.ok());
@@ -77,7 +69,7 @@ TEST(ChainOnNullDevice, DisabledAndIdentityEffectsAreCulled) {
 
 TEST(ChainOnNullDevice, UnreadAndSkippedPassesAreCulledAndSizesFollowTheRules) {
   NullDevice device;
-  Chain boxes(device, registry());
+  Chain boxes(device, unitRegistry());
   ASSERT_TRUE(boxes.insert("half_box").ok());
   Plan p = planOf(boxes, {3, 517, Format::RGBA8_UNORM});
   ASSERT_EQ(p.passes.size(), 2u);
@@ -85,7 +77,7 @@ TEST(ChainOnNullDevice, UnreadAndSkippedPassesAreCulledAndSizesFollowTheRules) {
   EXPECT_EQ(p.passes[0].output.width, 2u) << "ceil(3 / 2)";
   EXPECT_EQ(p.passes[0].output.height, 259u) << "ceil(517 / 2)";
 
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   auto blur = chain.insert("gaussian_blur");
   ASSERT_TRUE(blur.ok());
   EXPECT_EQ(planOf(chain, {3, 517, Format::RGBA8_UNORM}).passes.size(), 2u) << "downsample 1: down and up skipped";
@@ -100,7 +92,7 @@ TEST(ChainOnNullDevice, UnreadAndSkippedPassesAreCulledAndSizesFollowTheRules) {
 
 TEST(ChainOnNullDevice, TargetsAreSharedWhenLifetimesDoNotOverlap) {
   NullDevice device;
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.insert("gaussian_blur").ok());
   const Plan p = planOf(chain, k64);
   ASSERT_EQ(p.passes.size(), 6u);
@@ -112,11 +104,11 @@ TEST(ChainOnNullDevice, TargetsAreSharedWhenLifetimesDoNotOverlap) {
 
 TEST(ChainOnNullDevice, SceneInputsAreRequestedOnlyWhenReadAndMissingOnesAreRefused) {
   NullDevice device;
-  Chain colourOnly(device, registry());
+  Chain colourOnly(device, unitRegistry());
   ASSERT_TRUE(colourOnly.insert("sepia").ok());
   Plan p = planOf(colourOnly, k64);
   EXPECT_FALSE(p.inputs.depth || p.inputs.normals || p.inputs.velocity || p.inputs.time);
-  Chain scene(device, registry());
+  Chain scene(device, unitRegistry());
   ASSERT_TRUE(scene.insert("depth_probe").ok());
   ASSERT_TRUE(scene.insert("animated").ok());
   p = planOf(scene, k64);
@@ -138,7 +130,7 @@ TEST(ChainOnNullDevice, PipelinesFollowInsertAndRemoveAndAllIsFreedAtTheEnd) {
   auto in = device.createTexture(k64);
   ASSERT_TRUE(in.ok());
   {
-    Chain chain(device, registry());
+    Chain chain(device, unitRegistry());
     auto blur = chain.insert("gaussian_blur");
     ASSERT_TRUE(blur.ok());
     const std::vector<std::string> afterBlur = device.pipelineNames();
@@ -168,7 +160,7 @@ TEST(ChainOnNullDevice, PipelinesFollowInsertAndRemoveAndAllIsFreedAtTheEnd) {
 
 TEST(ChainOnNullDevice, SteadyFramesCreateNothingAndDrawTheSame) {
   NullDevice device;
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   ASSERT_TRUE(chain.insert("sepia").ok());
   ASSERT_TRUE(chain.insert("monochrome").ok());
   ASSERT_TRUE(chain.insert("gaussian_blur").ok());
@@ -189,7 +181,7 @@ TEST(ChainOnNullDevice, SteadyFramesCreateNothingAndDrawTheSame) {
 TEST(ChainOnNullDevice, RefusedCallsLeaveTheChainAndTheDeviceAsTheyWere) {
   // A device that takes one texture per pass: gaussian_blur's passes read two.
   NullDevice narrow(DeviceLimits{1, 16384});
-  Chain chain(narrow, registry());
+  Chain chain(narrow, unitRegistry());
   ASSERT_TRUE(chain.insert("copy").ok());
   const size_t textures = narrow.liveTextures(), pipelines = narrow.livePipelines();
   const Plan before = planOf(chain, k64);
@@ -210,7 +202,7 @@ TEST(ChainOnNullDevice, RefusedCallsLeaveTheChainAndTheDeviceAsTheyWere) {
 
 TEST(ChainOnNullDevice, CannyRefusesALowThresholdAboveTheHighOne) {
   NullDevice device;
-  Chain chain(device, registry());
+  Chain chain(device, unitRegistry());
   auto crossed = chain.insert("canny", {{"low_threshold", 0.6}, {"high_threshold", 0.3}});
   ASSERT_FALSE(crossed.ok());
   std::cout << "  refused: " << crossed.error().describe() << "\n";

@@ -10,18 +10,10 @@
 
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
+#include "unit/unit_registry.hpp"
 
 namespace postfx {
 namespace {
-
-Registry& testRegistry() {
-  static Registry r = [] {
-    Registry reg = Registry::withBuiltins();
-    reg.addSearchPath(POSTFX_TEST_EFFECTS_DIR);
-    return reg;
-  }();
-  return r;
-}
 
 class PlanOnNullDevice : public ::testing::Test {
  protected:
@@ -45,7 +37,7 @@ class PlanOnNullDevice : public ::testing::Test {
 const TextureDesc k64{64, 48, Format::RGBA8_UNORM};
 
 TEST_F(PlanOnNullDevice, SepiaAndMonochromeFuseIntoOnePass) {
-  Chain fused(device(), testRegistry());
+  Chain fused(device(), unitRegistry());
   ASSERT_TRUE(fused.insert("sepia").ok());
   ASSERT_TRUE(fused.insert("monochrome").ok());
   const Plan p = planOf(fused, k64);
@@ -56,7 +48,7 @@ TEST_F(PlanOnNullDevice, SepiaAndMonochromeFuseIntoOnePass) {
 
   ChainOptions apart;
   apart.fuse = false;
-  Chain unfused(device(), testRegistry(), apart);
+  Chain unfused(device(), unitRegistry(), apart);
   ASSERT_TRUE(unfused.insert("sepia").ok());
   ASSERT_TRUE(unfused.insert("monochrome").ok());
   const Plan q = planOf(unfused, k64);
@@ -67,7 +59,7 @@ TEST_F(PlanOnNullDevice, SepiaAndMonochromeFuseIntoOnePass) {
 }
 
 TEST_F(PlanOnNullDevice, DisabledAndIdentityEffectsAreCulled) {
-  Chain chain(device(), testRegistry());
+  Chain chain(device(), unitRegistry());
   auto blur = chain.insert("gaussian_blur", {{"sigma", 0.0}});
   auto sepia = chain.insert("sepia");
   ASSERT_TRUE(blur.ok() && sepia.ok());
@@ -95,7 +87,7 @@ TEST_F(PlanOnNullDevice, DisabledAndIdentityEffectsAreCulled) {
 }
 
 TEST_F(PlanOnNullDevice, UnreadPassesAreCulledAndSizesFollowTheRules) {
-  Chain chain(device(), testRegistry());
+  Chain chain(device(), unitRegistry());
   ASSERT_TRUE(chain.insert("half_box").ok());
   const Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
   ASSERT_EQ(p.passes.size(), 2u);
@@ -107,13 +99,13 @@ TEST_F(PlanOnNullDevice, UnreadPassesAreCulledAndSizesFollowTheRules) {
 }
 
 TEST_F(PlanOnNullDevice, SceneInputsAreRequestedOnlyWhenRead) {
-  Chain colourOnly(device(), testRegistry());
+  Chain colourOnly(device(), unitRegistry());
   ASSERT_TRUE(colourOnly.insert("sepia").ok());
   ASSERT_TRUE(colourOnly.insert("gaussian_blur").ok());
   Plan p = planOf(colourOnly, k64);
   EXPECT_FALSE(p.inputs.depth || p.inputs.normals || p.inputs.velocity || p.inputs.time);
 
-  Chain scene(device(), testRegistry());
+  Chain scene(device(), unitRegistry());
   ASSERT_TRUE(scene.insert("depth_probe").ok());
   ASSERT_TRUE(scene.insert("animated").ok());
   p = planOf(scene, k64);
@@ -129,7 +121,7 @@ TEST_F(PlanOnNullDevice, SceneInputsAreRequestedOnlyWhenRead) {
 }
 
 TEST_F(PlanOnNullDevice, TargetsAreSharedWhenLifetimesDoNotOverlap) {
-  Chain chain(device(), testRegistry());
+  Chain chain(device(), unitRegistry());
   for (int i = 0; i < 3; ++i) ASSERT_TRUE(chain.insert("gaussian_blur").ok());
   const Plan p = planOf(chain, k64);
   ASSERT_EQ(p.passes.size(), 6u);
@@ -143,7 +135,7 @@ TEST_F(PlanOnNullDevice, TargetsAreSharedWhenLifetimesDoNotOverlap) {
 TEST_F(PlanOnNullDevice, RemovingAnEffectFreesItsTargetsAndPipelines) {
   const TextureHandle t = upload(k64);
   {
-    Chain chain(device(), testRegistry());
+    Chain chain(device(), unitRegistry());
     auto blur = chain.insert("gaussian_blur");
     ASSERT_TRUE(chain.insert("sepia").ok());
     ASSERT_TRUE(chain.apply({t}).ok());
@@ -163,7 +155,7 @@ TEST_F(PlanOnNullDevice, RemovingAnEffectFreesItsTargetsAndPipelines) {
 }
 
 TEST_F(PlanOnNullDevice, TheSecondFrameCreatesAndCompilesNothing) {
-  Chain chain(device(), testRegistry());
+  Chain chain(device(), unitRegistry());
   ASSERT_TRUE(chain.insert("sepia").ok());
   ASSERT_TRUE(chain.insert("monochrome").ok());
   ASSERT_TRUE(chain.insert("gaussian_blur").ok());
@@ -180,7 +172,7 @@ TEST_F(PlanOnNullDevice, TheSecondFrameCreatesAndCompilesNothing) {
 
 TEST_F(PlanOnNullDevice, PreviousFrameInputsAreRequested) {
   for (bool last : {true, false}) {
-    Chain chain(device(), testRegistry());
+    Chain chain(device(), unitRegistry());
     auto fb = chain.insert("feedback_mix");
     ASSERT_TRUE(fb.ok()) << fb.error().describe();
     if (!last) {
@@ -188,16 +180,16 @@ TEST_F(PlanOnNullDevice, PreviousFrameInputsAreRequested) {
     }
     EXPECT_TRUE(planOf(chain, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
   }
-  Chain counter(device(), testRegistry());
+  Chain counter(device(), unitRegistry());
   ASSERT_TRUE(counter.insert("frame_counter").ok());
   EXPECT_TRUE(planOf(counter, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
-  Chain none(device(), testRegistry());
+  Chain none(device(), unitRegistry());
   ASSERT_TRUE(none.insert("sepia").ok());
   EXPECT_FALSE(planOf(none, {4, 2, Format::RGBA8_UNORM}).inputs.previousFrames);
 }
 
 TEST_F(PlanOnNullDevice, SkippedPassesForwardTheirInputAndDividedSizesFollowTheParameter) {
-  Chain chain(device(), testRegistry());
+  Chain chain(device(), unitRegistry());
   auto blur = chain.insert("gaussian_blur");
   ASSERT_TRUE(blur.ok());
   Plan p = planOf(chain, {3, 517, Format::RGBA8_UNORM});
