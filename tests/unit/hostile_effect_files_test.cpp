@@ -152,3 +152,37 @@ TEST_F(HostileEffectFiles, BrokenAndShadowedFilesAreListedWithTheirProblem) {
   ASSERT_FALSE(unknown.ok());
   EXPECT_EQ(unknown.error().message.find("bad,"), std::string::npos) << "the unknown-name list names loadable effects only";
 }
+
+TEST_F(HostileEffectFiles, IntValuesOutsideThe32BitRangeAreLocated) {
+  // 2^64 - 1 used to be listed as -2^63; a shader int is 32 bits.
+  const std::string passes = R"(, "passes": [{"name": "p", "shader": "x.hlsl"}]})";
+  for (const std::string& decl :
+       {std::string(R"("default": 18446744073709551615)"), std::string(R"("default": 2147483648)"),
+        std::string(R"("default": 0, "min": -2147483649)"), std::string(R"("default": 0, "max": 1.5)")}) {
+    const std::string text = R"({"name": "i", "parameters": {"n": {"type": "int", )" + decl + "}}" + passes;
+    auto r = parseEffectDescription("i.pfx", text);
+    ASSERT_FALSE(r.ok()) << decl << " was accepted";
+    std::cout << "  " << decl << ": " << r.error().describe() << "\n";
+    EXPECT_EQ(r.error().code, ErrorCode::ParseError);
+    EXPECT_NE(r.error().describe().find("must be an integer in [-2147483648, 2147483647]"), std::string::npos);
+    const size_t key = text.rfind('"', text.rfind(':', text.find("}}")) - 1) - 1;  // the last key's opening quote
+    const size_t opening = text.rfind('"', key);
+    EXPECT_EQ(r.error().where.column, int(opening) + 1) << "at the offending key";
+  }
+  auto ok = parseEffectDescription("i.pfx", R"({"name": "i", "parameters": {"n": {"type": "int", "default": 2147483647}})" + passes);
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+  EXPECT_EQ(ok->params[0].defaultValue[0], 2147483647.0);
+  EXPECT_EQ(ok->params[0].min[0], -2147483648.0) << "an int's range defaults to the 32-bit range";
+}
+
+TEST_F(HostileEffectFiles, DivideByChoicesMustBeWholeDivisors) {
+  for (const char* bad : {"inf", "nan", "2.5", "0", "1e9"}) {
+    const std::string text = std::string(R"({"name": "d", "parameters": {"by": {"type": "enum", "choices": ["1", ")") + bad +
+                             R"("], "default": "1"}}, "passes": [{"name": "p", "shader": "x.hlsl", "inputs": ["input"],)"
+                             R"( "size": {"divide_by": "by"}}]})";
+    auto r = parseEffectDescription("d.pfx", text);
+    ASSERT_FALSE(r.ok()) << "choice '" << bad << "' was accepted as a divisor";
+    std::cout << "  choice " << bad << ": " << r.error().describe() << "\n";
+    EXPECT_NE(r.error().describe().find("whole numbers in [1, 16384]"), std::string::npos);
+  }
+}

@@ -11,6 +11,7 @@
 #include "effects/define_rules.hpp"
 #include "effects/json_locations.hpp"
 #include "effects/effect_json.hpp"
+#include "effects/param_description.hpp"
 #include "effects/param_order.hpp"
 #include "effects/resource_description.hpp"
 #include "postfx/effect.hpp"
@@ -49,119 +50,6 @@ class Parser {
     const json& v = object[key];
     if (!v.is_string()) return error(pointer + "/" + key, std::string("'") + key + "' must be a string");
     return v.get<std::string>();
-  }
-
-  Result<ParamComponents> components(const json& v, const std::string& pointer, int n, const std::string& what) const {
-    ParamComponents c{};
-    if (v.is_number() && n >= 1) {
-      for (int i = 0; i < n; ++i) c[i] = v.get<double>();
-      return c;
-    }
-    if (v.is_array() && int(v.size()) == n) {
-      for (int i = 0; i < n; ++i) {
-        if (!v[i].is_number()) return error(pointer + "/" + std::to_string(i), what + " components must be numbers");
-        c[i] = v[i].get<double>();
-      }
-      return c;
-    }
-    if (n == 16 && v.is_array() && v.size() == 4) {  // float4x4 as 4 rows of 4
-      for (size_t r = 0; r < 4; ++r) {
-        const std::string rp = pointer + "/" + std::to_string(r);
-        if (!v[r].is_array() || v[r].size() != 4) return error(rp, what + ": a matrix row is an array of 4 numbers");
-        for (size_t k = 0; k < 4; ++k) {
-          if (!v[r][k].is_number()) return error(rp + "/" + std::to_string(k), what + " components must be numbers");
-          c[4 * r + k] = v[r][k].get<double>();
-        }
-      }
-      return c;
-    }
-    if (n == 16)
-      return error(pointer, what + " must be a number, an array of 16 numbers (row by row) or 4 rows of 4 numbers");
-    return error(pointer, what + " must be a number or an array of " + std::to_string(n) + " numbers");
-  }
-
-  Result<ParamDesc> param(const std::string& name, const json& v, const std::string& pointer) const {
-    static const std::regex identifier("[A-Za-z_][A-Za-z0-9_]*");
-    if (name.size() > kMaxEffectNameLength)
-      return error(pointer, "parameter name of " + std::to_string(name.size()) + " characters (at most " +
-                                std::to_string(kMaxEffectNameLength) + ")");
-    if (!std::regex_match(name, identifier))
-      return error(pointer, "parameter name '" + name + "' is not an HLSL identifier");
-    if (name.rfind("pfx_", 0) == 0)
-      return error(pointer, "parameter '" + name + "': names starting with 'pfx_' are reserved for the runtime's uniforms");
-    if (!v.is_object()) return error(pointer, "parameter '" + name + "' must be an object");
-    POSTFX_TRY(onlyKeys(v, pointer, {"type", "default", "min", "max", "choices", "description"}));
-    ParamDesc d;
-    d.name = name;
-    auto typeName = string(v, pointer, "type", true);
-    if (!typeName) return typeName.error();
-    static const std::pair<const char*, ParamType> types[] = {
-        {"float", ParamType::Float}, {"float2", ParamType::Float2}, {"float3", ParamType::Float3},
-        {"float4", ParamType::Float4}, {"int", ParamType::Int}, {"bool", ParamType::Bool},
-        {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}};
-    bool known = false;
-    for (const auto& [n, t] : types)
-      if (*typeName == n) { d.type = t; known = true; }
-    if (!known)
-      return error(pointer + "/type", "unknown parameter type '" + *typeName +
-                                          "' (float, float2, float3, float4, float4x4, int, bool, enum)");
-    auto descr = string(v, pointer, "description", false);
-    if (!descr) return descr.error();
-    d.description = *descr;
-    const int n = componentCount(d.type);
-    // A float4x4 without a default is the identity.
-    static const json identity = json::array({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
-    if (!v.contains("default") && d.type != ParamType::Float4x4)
-      return error(pointer, "parameter '" + name + "' needs a 'default'");
-    const json& def = v.contains("default") ? v["default"] : identity;
-    if (d.type == ParamType::Enum) {
-      if (!v.contains("choices") || !v["choices"].is_array() || v["choices"].empty())
-        return error(pointer, "enum parameter '" + name + "' needs a non-empty 'choices' array");
-      for (size_t i = 0; i < v["choices"].size(); ++i) {
-        const json& ch = v["choices"][i];
-        if (!ch.is_string()) return error(pointer + "/choices/" + std::to_string(i), "choices must be strings");
-        d.choices.push_back(ch.get<std::string>());
-      }
-      if (!def.is_string()) return error(pointer + "/default", "the default of an enum is one of its choices");
-      auto it = std::find(d.choices.begin(), d.choices.end(), def.get<std::string>());
-      if (it == d.choices.end()) return error(pointer + "/default", "default '" + def.get<std::string>() + "' is not a choice");
-      d.defaultValue[0] = double(it - d.choices.begin());
-      d.min[0] = 0;
-      d.max[0] = double(d.choices.size() - 1);
-      if (v.contains("min") || v.contains("max")) return error(pointer, "an enum has no min/max");
-      return d;
-    }
-    if (v.contains("choices")) return error(pointer + "/choices", "only enum parameters have choices");
-    if (d.type == ParamType::Bool) {
-      if (!def.is_boolean()) return error(pointer + "/default", "the default of a bool is true or false");
-      d.defaultValue[0] = def.get<bool>() ? 1 : 0;
-      if (v.contains("min") || v.contains("max")) return error(pointer, "a bool has no min/max");
-      return d;
-    }
-    if (d.type == ParamType::Int && !(def.is_number_integer()))
-      return error(pointer + "/default", "the default of an int must be an integer");
-    auto dv = components(def, pointer + "/default", n, "default");
-    if (!dv) return dv.error();
-    d.defaultValue = *dv;
-    if (v.contains("min")) {
-      auto m = components(v["min"], pointer + "/min", n, "min");
-      if (!m) return m.error();
-      d.min = *m;
-    }
-    if (v.contains("max")) {
-      auto m = components(v["max"], pointer + "/max", n, "max");
-      if (!m) return m.error();
-      d.max = *m;
-    }
-    for (int i = 0; i < n; ++i) {
-      if (d.min[i] > d.max[i]) return error(pointer, "parameter '" + name + "': min > max");
-      if (!(d.defaultValue[i] >= d.min[i] && d.defaultValue[i] <= d.max[i]))
-        return error(v.contains("default") ? pointer + "/default" : pointer,
-                     "default of '" + name + "' is outside [min, max]" +
-                         (n == 16 ? " in element [" + std::to_string(i / 4) + "][" + std::to_string(i % 4) + "]"
-                                  : n > 1 ? " in component " + std::to_string(i) : ""));
-    }
-    return d;
   }
 
   // "input" | {"scale": s} | {"same_as": "pass"} | {"fixed": [w, h]}
@@ -291,7 +179,8 @@ class Parser {
           if (!one.is_boolean()) return error(vp, "the condition's value must be true or false");
           v[0] = one.get<bool>() ? 1 : 0;
         } else {
-          auto comps = components(one, vp, componentCount(it->type), "the condition's value");
+          auto comps = parseParamComponents([this](const std::string& ptr, const std::string& m) { return error(ptr, m); },
+                                            one, vp, componentCount(it->type), "the condition's value");
           if (!comps) return comps.error();
           v = *comps;
         }
@@ -371,10 +260,11 @@ class Parser {
         for (const auto& ch : it->choices) {
           char* end = nullptr;
           const double v = std::strtod(ch.c_str(), &end);
-          if (end == ch.c_str() || *end != 0 || !(v >= 1)) numeric = false;
+          // A whole number in [1, 16384] ("inf", "nan", "2.5" are not divisors).
+          if (end == ch.c_str() || *end != 0 || !(v >= 1 && v <= 16384) || v != std::floor(v)) numeric = false;
         }
       if (!numeric)
-        return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are numbers >= 1");
+        return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are whole numbers in [1, 16384]");
       if (pass.inputs.empty()) return error(pp + "/size", "a divided size is relative to the pass's first input, and it has none");
     }
     return okStatus();
@@ -402,7 +292,8 @@ class Parser {
       const json& params = root["parameters"];
       if (!params.is_object()) return error("/parameters", "'parameters' must be an object");
       for (const auto& [key, value] : params.items()) {
-        auto p = param(key, value, "/parameters/" + key);
+        auto p = parseParam(key, value, "/parameters/" + key,
+                            [this](const std::string& ptr, const std::string& m) { return error(ptr, m); });
         if (!p) return p.error();
         e.params.push_back(std::move(*p));
       }
