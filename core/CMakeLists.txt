@@ -27,7 +27,7 @@ add_library(postfx_core_base STATIC
   src/compiler/spirv_tools.cpp
   src/compiler/spirv_reflect.cpp
   src/effects/json_locations.cpp
-  src/effects/effect_description.cpp src/effects/param_description.cpp
+  src/effects/effect_description.cpp src/effects/param_description.cpp src/effects/path_confinement.cpp
   src/effects/effect_json.cpp
   src/effects/effect_link.cpp
   src/effects/define_rules.cpp

@@ -209,3 +209,43 @@ TEST_F(PlanOnNullDevice, SkippedPassesForwardTheirInputAndDividedSizesFollowTheP
 
 }  // namespace
 }  // namespace postfx
+
+namespace postfx {
+namespace {
+
+// Fusion closes a run before it would pass one pass's limits (textures,
+// cbuffer bytes, effects: plan/fusion.hpp), so any count plans and compiles.
+// Before: 16 lut sepias failed with "texture 'f15_tone' must be at
+// register(t0)..register(t15)", 93 monochromes with a compile error.
+TEST_F(PlanOnNullDevice, FusedRunsSplitAtThePassLimits) {
+  struct Case {
+    const char* effect;
+    ParamOverrides params;
+    size_t count;
+    std::vector<size_t> fusedSizes;  // effects per pass
+  };
+  const std::vector<Case> cases = {
+      {"sepia", {{"method", std::string("lut")}}, 16, {15, 1}},  // a tone texture each: 1 + 15 = 16 slots
+      {"monochrome", {}, 93, {32, 32, 29}},                      // kMaxFusedEffects
+      // The bound is the description's (sepia declares its tone texture in
+      // every variant), so yiq sepias split at 15 too.
+      {"sepia", {}, 40, {15, 15, 10}},
+  };
+  for (const Case& c : cases) {
+    Chain chain(device(), unitRegistry());
+    for (size_t i = 0; i < c.count; ++i) ASSERT_TRUE(chain.insert(c.effect, c.params).ok()) << c.effect << " #" << i;
+    auto p = chain.plan(k64);
+    ASSERT_TRUE(p.ok()) << c.count << " x " << c.effect << ": " << p.error().describe();
+    std::vector<size_t> sizes;
+    for (const PlanPass& pass : p->passes)
+      sizes.push_back(size_t(std::count(pass.label.begin(), pass.label.end(), '+')) + 1);
+    std::cout << "  " << c.count << " x " << c.effect << ": " << p->passes.size() << " fused passes\n";
+    EXPECT_EQ(sizes, c.fusedSizes) << c.count << " x " << c.effect;
+    const TextureHandle in = upload(k64);
+    auto out = chain.apply({in});
+    EXPECT_TRUE(out.ok()) << "pipelines for every fused pass: " << out.error().describe();
+  }
+}
+
+}  // namespace
+}  // namespace postfx

@@ -68,6 +68,12 @@ class Registry {
   void addBuiltin(BuiltinEffect effect);
   // Folders searched, in order, for "<name>.pfx" after the built-ins.
   void addSearchPath(std::filesystem::path folder);
+  // An effect file reads its shaders and #includes only under its own folder
+  // and the search paths, as regular files, links followed (no absolute
+  // path, no ".." or link out, no device or FIFO): anything else is a
+  // FileNotFound / CompileError naming the path. true lifts this for effect
+  // files the host trusts (docs/security.md). Default false.
+  void allowPathsOutsideSearchPaths(bool allow) { unconfinedPaths_ = allow; }
 
   // Built-ins first, then every effect file on the search path: the broken
   // and the shadowed ones too, with their `problem` (never throws).
@@ -114,6 +120,7 @@ class Registry {
 
   std::vector<BuiltinEffect> builtins_;
   std::vector<std::filesystem::path> searchPath_;
+  bool unconfinedPaths_ = false;
   std::unique_ptr<Internals> in_;
 };
 

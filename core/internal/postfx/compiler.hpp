@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
@@ -34,6 +35,10 @@ struct IncludedFile {
 };
 using IncludeResolver =
     std::function<std::optional<IncludedFile>(const std::string& name, const std::string& includer)>;
+// Why the default lookup may not read `candidate` (the includer's folder /
+// `written`), or nullopt when it may; a refusal is the include's error.
+using IncludeGuard =
+    std::function<std::optional<std::string>(const std::filesystem::path& candidate, const std::string& written)>;
 
 struct ShaderSource {
   std::string path;   // shown in errors; also the base for relative includes
@@ -56,6 +61,7 @@ struct CompileOptions {
   std::vector<ShaderDefine> defines;  // in this order; part of the shader cache's key
   IncludeResolver resolveInclude;  // null: includes resolve against the includer's
                                    // folder, then the built-in postfx/ headers
+  IncludeGuard includeGuard;  // null: the default lookup reads any file
   // true: the module is an effect pass (or the full-screen vertex shader) and
   // must fit the chain's pass interface: one float4 SV_Target0, fragment
   // inputs the full-screen vertex shader provides, cbuffer members scalars or

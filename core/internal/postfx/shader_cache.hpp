@@ -89,7 +89,7 @@ class ShaderCache {
 
  private:
   std::optional<Compiled> validate(const Entry& entry, const ShaderSource& source,
-                                   const IncludeResolver& resolve) const;
+                                   const CompileOptions& options) const;
   std::optional<Entry> readDisk(uint64_t key) const;
   void writeDisk(uint64_t key, const Entry& entry) const;
 

@@ -32,16 +32,19 @@ std::optional<IncludedFile> readFile(const std::filesystem::path& path) {
 }
 
 // Default lookup: the includer's folder, then the embedded postfx/ headers.
-std::optional<IncludedFile> defaultResolve(const std::string& name, const std::string& includer) {
-  const std::filesystem::path base = std::filesystem::path(includer).parent_path();
-  if (auto f = readFile(base / name)) return f;
+std::optional<IncludedFile> defaultResolve(const std::string& name, const std::string& includer,
+                                           const IncludeGuard& guard) {
+  const std::filesystem::path candidate = std::filesystem::path(includer).parent_path() / name;
+  if (guard)
+    if (auto problem = guard(candidate, name)) return IncludedFile{"", "#include " + *problem};
+  if (auto f = readFile(candidate)) return f;
   return builtinInclude(name);
 }
 
 class Includer final : public glslang::TShader::Includer {
  public:
-  Includer(IncludeResolver resolve, std::vector<std::string>& deps, std::string mainPath)
-      : resolve_(std::move(resolve)), deps_(deps), mainPath_(std::move(mainPath)) {}
+  Includer(IncludeResolver resolve, IncludeGuard guard, std::vector<std::string>& deps, std::string mainPath)
+      : resolve_(std::move(resolve)), guard_(std::move(guard)), deps_(deps), mainPath_(std::move(mainPath)) {}
 
   IncludeResult* includeLocal(const char* name, const char* includer, size_t depth) override {
     if (depth > kMaxIncludeDepth) {
@@ -51,9 +54,10 @@ class Includer final : public glslang::TShader::Includer {
       return new IncludeResult("", held->text.data(), held->text.size(), held);
     }
     const std::string from = (includer && *includer) ? includer : mainPath_;
-    auto file = resolve_ ? resolve_(name, from) : defaultResolve(name, from);
+    auto file = resolve_ ? resolve_(name, from) : defaultResolve(name, from, guard_);
     if (!file) return nullptr;
-    deps_.push_back(file->path);
+    // An empty path is a refusal: glslang reports the text as the error.
+    if (!file->path.empty()) deps_.push_back(file->path);
     auto* held = new IncludedFile(std::move(*file));
     return new IncludeResult(held->path, held->text.data(), held->text.size(), held);
   }
@@ -68,6 +72,7 @@ class Includer final : public glslang::TShader::Includer {
 
  private:
   IncludeResolver resolve_;
+  IncludeGuard guard_;
   std::vector<std::string>& deps_;
   std::string mainPath_;
 };
@@ -108,7 +113,7 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
   CompiledShader out;
   out.source = source.text;
   out.dependencies.push_back(source.path);
-  Includer includer(options.resolveInclude, out.dependencies, source.path);
+  Includer includer(options.resolveInclude, options.includeGuard, out.dependencies, source.path);
   if (!shader.parse(GetDefaultResources(), 100, false, messages, includer))
     return compileLogError(shader.getInfoLog(), source);
 

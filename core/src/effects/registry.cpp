@@ -2,6 +2,8 @@
 
 #include "postfx/registry_internals.hpp"
 
+#include "effects/path_confinement.hpp"
+
 #include <fstream>
 #include <sstream>
 
@@ -189,8 +191,11 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
   };
   std::vector<CompiledShader> shaders;
   const std::vector<ParamComponents> defaults = defaultValues(*desc);
+  const PathConfinement confinement = confinementFor(path, searchPath_, unconfinedPaths_);
   for (const PassDescription& pass : desc->passes) {
     const fs::path shaderPath = path.parent_path() / pass.shader;
+    if (auto problem = confinementProblem(confinement, shaderPath, pass.shader))
+      return makeError(ErrorCode::FileNotFound, "pass '" + pass.name + "': shader " + *problem, pass.where);
     POSTFX_TRY(checkFileSize(shaderPath, kMaxShaderFileBytes, "pass '" + pass.name + "': shader"));
     auto source = readStamped(shaderPath);
     if (!source)
@@ -200,6 +205,9 @@ Result<std::shared_ptr<const EffectDefinition>> Registry::compileFile(const fs::
     ShaderSource src{shaderPath.string(), std::move(source->text), pass.language, ShaderStage::Fragment, pass.entry};
     CompileOptions options;
     options.defines = passDefines(*desc, pass, defaults);
+    options.includeGuard = [&confinement](const fs::path& candidate, const std::string& written) {
+      return confinementProblem(confinement, candidate, written);
+    };
     auto compiled = in_->shaders.compile(src, options);
     if (!compiled) return compiled.error();
     for (FileStamp& s : compiled->includeStamps) addStamp(std::move(s));

@@ -34,8 +34,9 @@ struct Resolved {
 
 // Resolves like compileShader: `custom` if set, else the includer's folder
 // then the built-in postfx/ headers. Records into `out`.
-std::optional<IncludedFile> resolveInclude(const IncludeResolver& custom, const std::string& name,
+std::optional<IncludedFile> resolveInclude(const CompileOptions& options, const std::string& name,
                                            const std::string& includer, Resolved& out) {
+  const IncludeResolver& custom = options.resolveInclude;
   std::optional<IncludedFile> file;
   std::optional<FileStamp> stamp;
   if (custom) {
@@ -43,6 +44,9 @@ std::optional<IncludedFile> resolveInclude(const IncludeResolver& custom, const 
     if (file) stamp = statFile(file->path);  // a custom resolver reads first: best effort
   } else {
     const fs::path candidate = (fs::path(includer).parent_path() / name).lexically_normal();
+    if (options.includeGuard)
+      if (auto problem = options.includeGuard(candidate, name))
+        return IncludedFile{"", "#include " + *problem};  // a refusal (see IncludeGuard)
     if (auto s = readStamped(candidate)) {
       stamp = s->stamp;
       file = IncludedFile{candidate.string(), std::move(s->text)};
@@ -100,13 +104,13 @@ fs::path ShaderCache::diskPath(uint64_t key) const {
 }
 
 std::optional<ShaderCache::Compiled> ShaderCache::validate(const Entry& entry, const ShaderSource& source,
-                                                           const IncludeResolver& resolve) const {
+                                                           const CompileOptions& resolve) const {
   Resolved seen;
   for (const IncludeRecord& inc : entry.includes) {
     if (inc.includer > seen.paths.size()) return std::nullopt;
     const std::string& from = inc.includer == 0 ? source.path : seen.paths[inc.includer - 1];
     auto file = resolveInclude(resolve, inc.name, from, seen);
-    if (!file || fnv1a64(file->text) != inc.textHash) return std::nullopt;
+    if (!file || file->path.empty() || fnv1a64(file->text) != inc.textHash) return std::nullopt;
   }
   Compiled out;
   out.shader.source = source.text;  // what compileShader would set
@@ -121,13 +125,13 @@ std::optional<ShaderCache::Compiled> ShaderCache::validate(const Entry& entry, c
 Result<ShaderCache::Compiled> ShaderCache::compile(const ShaderSource& source, const CompileOptions& options) {
   const uint64_t key = keyOf(source, options);
   if (auto it = memory_.find(key); it != memory_.end()) {
-    if (auto hit = validate(it->second, source, options.resolveInclude)) {
+    if (auto hit = validate(it->second, source, options)) {
       ++stats_.memoryHits;
       return std::move(*hit);
     }
   }
   if (auto entry = readDisk(key)) {
-    if (auto hit = validate(*entry, source, options.resolveInclude)) {
+    if (auto hit = validate(*entry, source, options)) {
       ++stats_.diskHits;
       memory_[key] = std::move(*entry);
       return std::move(*hit);
@@ -140,8 +144,8 @@ Result<ShaderCache::Compiled> ShaderCache::compile(const ShaderSource& source, c
   CompileOptions recording = options;
   recording.resolveInclude = [&](const std::string& name, const std::string& includer) {
     const uint32_t from = includerIndex(includer, source, seen);
-    auto file = resolveInclude(options.resolveInclude, name, includer, seen);
-    if (file) entry.includes.push_back({name, from, fnv1a64(file->text)});
+    auto file = resolveInclude(options, name, includer, seen);
+    if (file && !file->path.empty()) entry.includes.push_back({name, from, fnv1a64(file->text)});
     return file;
   };
   ++stats_.compilations;

@@ -31,6 +31,15 @@ using ShaderCompiler = std::function<Result<CompiledShader>(const ShaderSource&,
 // One effect of a fused run: its definition and its pass as the plan chose
 // it (the definition's own, or a variant: plan/variants.hpp), whose defines
 // the generated source sets around the effect's code.
+// Limits of one fused pass (kFusionLimits); the planner starts a new fused
+// pass before a run would pass one. Textures: kMaxPassTextures, the input
+// included. Uniforms: 16 KiB, the cbuffer size every Vulkan device and GL 4.x
+// context must accept (a sum of 16-byte-rounded member blocks). Effects:
+// 32, which bounds the generated source (glslang's preprocessor failed on 93
+// fused monochromes, "End of line in string" inside the shared header).
+inline constexpr size_t kMaxFusedEffects = 32;
+inline constexpr uint32_t kMaxFusedUniformBytes = 16384;
+
 struct FusionPart {
   const EffectDefinition* def = nullptr;
   const CompiledPass* pass = nullptr;
