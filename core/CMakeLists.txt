@@ -24,7 +24,7 @@ add_library(postfx_core_base STATIC
   src/params.cpp
   src/compiler/glslang_compile.cpp
   src/compiler/compile_log.cpp
-  src/compiler/spirv_tools.cpp
+  src/compiler/spirv_tools.cpp src/compiler/unroll_bound.cpp
   src/compiler/spirv_reflect.cpp
   src/effects/json_locations.cpp
   src/effects/effect_description.cpp src/effects/param_description.cpp src/effects/path_confinement.cpp

@@ -2,6 +2,9 @@
 // rejecting what a backend cannot run, reflection of the cbuffer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
+
 #include "postfx/compiler.hpp"
 
 using namespace postfx;
@@ -159,4 +162,54 @@ void main() { color = texture(source, uv); })", ShaderLanguage::Glsl, ShaderStag
   auto r = compileShader(s);
   ASSERT_TRUE(r.ok()) << r.error().describe();
   EXPECT_EQ(r->reflection.textureSlots, 1u);
+}
+
+// spirv-opt fully unrolls any [unroll] loop it can count: 100,000 iterations
+// took minutes (the CLI timed out at 120 s). A shader whose loops would
+// unroll past 1024 iterations in all, nesting multiplied, is refused at the
+// [unroll] line that passes it.
+TEST(Compiler, UnrollPastTheBoundIsRefusedAtItsLine) {
+  auto shader = [](const std::string& prologue, const std::string& loops) {
+    return "Texture2D source : register(t0);\n" + prologue +
+           "float4 main(float4 p : SV_Position) : SV_Target {\n"
+           "  float4 c = source.Load(int3(p.xy, 0));\n" + loops + "  return c;\n}\n";
+  };
+  const std::string body = " c = c * 0.999 + 0.001;\n";
+  struct Case {
+    const char* what;
+    std::string prologue, loops;
+    bool refused;
+  };
+  const std::vector<Case> cases = {
+      {"literal bound", "", "  [unroll] for (int i = 0; i < 100000; ++i)" + body, true},
+      {"uint, <=", "", "  [unroll] for (uint i = 0u; i <= 1024u; ++i)" + body, true},  // 1025
+      {"counting down", "", "  [unroll] for (int i = 9000; i > 0; --i)" + body, true},
+      {"bound in a local", "", "  int n = 100000;\n  [unroll] for (int i = 0; i < n; ++i)" + body, true},
+      {"static const", "static const int N = 100000;\n", "  [unroll] for (int i = 0; i < N; ++i)" + body, true},
+      {"macro", "#define N 100000\n", "  [unroll] for (int i = 0; i < N; ++i)" + body, true},
+      {"nested 100 x 100", "",
+       "  [unroll] for (int i = 0; i < 100; ++i)\n  [unroll] for (int j = 0; j < 100; ++j)" + body, true},
+      {"two loops of 600 in a row", "",
+       "  [unroll] for (int i = 0; i < 600; ++i)" + body + "  [unroll] for (int j = 0; j < 600; ++j)" + body, true},
+      {"64", "", "  [unroll] for (int i = 0; i < 64; ++i)" + body, false},
+      {"nested 8 x 16", "",
+       "  [unroll] for (int i = 0; i < 8; ++i)\n  [unroll] for (int j = 0; j < 16; ++j)" + body, false},
+      {"not marked", "", "  for (int i = 0; i < 100000; ++i)" + body, false},
+  };
+  for (const Case& c : cases) {
+    const std::string text = shader(c.prologue, c.loops);
+    auto r = compileShader(fragment(text, "unroll.hlsl"));
+    if (!c.refused) {
+      EXPECT_TRUE(r.ok()) << c.what << ": " << r.error().describe();
+      continue;
+    }
+    ASSERT_FALSE(r.ok()) << c.what << " was accepted";
+    std::cout << "  " << c.what << ": " << r.error().describe() << "\n";
+    EXPECT_EQ(r.error().code, ErrorCode::CompileError);
+    EXPECT_NE(r.error().message.find("at most 1024 iterations are unrolled per shader"), std::string::npos)
+        << r.error().describe();
+    const bool second = c.what == std::string("nested 100 x 100") || c.what == std::string("two loops of 600 in a row");
+    const size_t at = text.find("[unroll]", second ? text.find("[unroll]") + 1 : 0);
+    EXPECT_EQ(r.error().where.line, 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'))) << c.what;
+  }
 }

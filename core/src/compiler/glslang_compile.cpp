@@ -130,6 +130,7 @@ Result<CompiledShader> compileShader(const ShaderSource& source, const CompileOp
     return makeError(ErrorCode::CompileError, "SPIR-V generation failed: " + logger.getAllMessages(),
                      {source.path, 0, 0});
 
+  POSTFX_TRY(checkUnrollBounds(out.spirv, source.path, source.text));
   if (hlsl) POSTFX_TRY(legalizeSpirv(out.spirv, source.path));
   POSTFX_TRY(validateSpirv(out.spirv, source.path));
   auto reflection = reflectShader(out.spirv);

@@ -13,6 +13,14 @@ namespace postfx {
 Status validateSpirv(const std::vector<uint32_t>& words, const std::string& path);
 // HLSL from glslang needs legalisation (e.g. textures passed to functions).
 Status legalizeSpirv(std::vector<uint32_t>& words, const std::string& path);
+// Before legalisation (which fully unrolls every [unroll] loop it can count):
+// refuses a shader whose [unroll] loops would unroll more than
+// kMaxUnrollIterations iterations in all, nesting multiplied, located at the
+// [unroll] that passes it in `source` (unroll_bound.cpp). spirv-opt's time
+// grows faster than linearly: 256 iterations 0.4 s, 1024 3 s, 4096 ~45 s on
+// this project's CI machine; fxc's own unroll limit is 1024 too.
+inline constexpr uint32_t kMaxUnrollIterations = 1024;
+Status checkUnrollBounds(const std::vector<uint32_t>& words, const std::string& path, const std::string& source);
 Status optimizeSpirv(std::vector<uint32_t>& words, const std::string& path);
 
 // Rejects modules that compile and validate but that a postfx backend would
