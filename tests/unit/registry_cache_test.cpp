@@ -222,6 +222,52 @@ TEST_F(RegistryCache, TouchWithoutChangeIsNotAReload) {
   EXPECT_EQ(r.compileStats().compilations, 1u);
 }
 
+// An edit of the same size whose mtime is put back (touch -r, cp -p, tar
+// extraction, or two writes in one tick of a coarse clock) was missed: only
+// mtime and size were compared. The status-change time and the inode see it,
+// and a stamp taken within kRacyWindow of a write is checked by content.
+TEST_F(RegistryCache, SameSizeEditWithTheOldMtimeIsReloaded) {
+  const fs::path fx = writeEffect("a", kCopy);
+  const fs::path shader = dir_ / "a.hlsl";
+  const auto mtime = fs::last_write_time(shader) - std::chrono::hours(1);  // not racy
+  fs::last_write_time(shader, mtime);
+  Registry r = registry();
+  auto old = mustLoad(r, fx);
+  ASSERT_TRUE(old);
+  std::string edited = kCopy;
+  edited.replace(edited.find("p.xy"), 4, "p.yx");  // same size, other content
+  ASSERT_EQ(edited.size(), std::string(kCopy).size());
+  std::ofstream(shader, std::ios::binary | std::ios::trunc) << edited;
+  fs::last_write_time(shader, mtime);
+  auto changed = r.reloadIfChanged(*old);
+  ASSERT_TRUE(changed.ok()) << changed.error().describe();
+  EXPECT_TRUE(changed->has_value()) << "the edit was missed";
+  EXPECT_EQ(r.compileStats().compilations, 2u);
+
+  // Replaced by a rename, same size and mtime: another inode.
+  auto current = mustLoad(r, fx);
+  const fs::path temp = dir_ / "a.hlsl.new";
+  std::ofstream(temp, std::ios::binary | std::ios::trunc) << kCopy;
+  fs::last_write_time(temp, mtime);
+  fs::rename(temp, shader);
+  auto renamed = r.reloadIfChanged(*current);
+  ASSERT_TRUE(renamed.ok()) << renamed.error().describe();
+  EXPECT_TRUE(renamed->has_value()) << "the replacement was missed";
+}
+
+// A stamp taken right after a write is racy: checked by content (a read, no
+// compile) until the window has passed, then by one stat again.
+TEST_F(RegistryCache, AFreshlyWrittenFileIsCheckedByContent) {
+  const fs::path fx = writeEffect("a", kCopy);
+  Registry r = registry();
+  auto old = mustLoad(r, fx);
+  ASSERT_TRUE(old);
+  auto same = r.reloadIfChanged(*old);
+  ASSERT_TRUE(same.ok()) << same.error().describe();
+  EXPECT_FALSE(same->has_value()) << "same content: not a reload";
+  EXPECT_EQ(r.compileStats().compilations, 1u);
+}
+
 TEST_F(RegistryCache, BuiltinsNeverChange) {
   Registry r = Registry::withBuiltins();
   auto sepia = r.load("sepia");

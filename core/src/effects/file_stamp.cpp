@@ -2,6 +2,9 @@
 #include "postfx/file_stamp.hpp"
 
 #include <fstream>
+#if __has_include(<sys/stat.h>)
+#include <sys/stat.h>
+#endif
 #include <sstream>
 
 namespace postfx {
@@ -30,10 +33,18 @@ std::optional<FileStamp> statFile(const fs::path& path) {
   if (!fs::is_regular_file(path, ec)) return std::nullopt;
   FileStamp s;
   s.path = path.string();
+  s.statTime = fs::file_time_type::clock::now();
   s.mtime = fs::last_write_time(path, ec);
   if (ec) return std::nullopt;
   s.size = fs::file_size(path, ec);
   if (ec) return std::nullopt;
+#if __has_include(<sys/stat.h>)
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) {
+    s.changeTimeNs = int64_t(st.st_ctim.tv_sec) * 1000000000 + st.st_ctim.tv_nsec;
+    s.inode = uint64_t(st.st_ino);
+  }
+#endif
   return s;
 }
 
@@ -49,11 +60,17 @@ std::optional<StampedText> readStamped(const fs::path& path) {
 bool fileUnchanged(FileStamp& stamp) {
   auto now = statFile(stamp.path);
   if (!now) return false;
-  if (now->mtime == stamp.mtime && now->size == stamp.size) return true;
+  const bool sameStat = now->mtime == stamp.mtime && now->size == stamp.size &&
+                        now->changeTimeNs == stamp.changeTimeNs && now->inode == stamp.inode;
+  const bool racy = stamp.mtime + kRacyWindow >= stamp.statTime;
+  if (sameStat && !racy) return true;
   auto text = readWholeFile(stamp.path);
   if (!text || fnv1a64(*text) != stamp.contentHash) return false;
-  stamp.mtime = now->mtime;  // a touch: remember, so the next check is one stat again
-  stamp.size = now->size;
+  // A touch, or a racy stamp confirmed: remember the stat, so once the window
+  // has passed the next check is one stat again.
+  const uint64_t hash = stamp.contentHash;
+  stamp = *now;
+  stamp.contentHash = hash;
   return true;
 }
 
