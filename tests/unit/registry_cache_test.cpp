@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <random>
 
@@ -206,6 +207,37 @@ TEST_F(RegistryCache, BrokenEditReturnsTheErrorAndKeepsTheOldDefinition) {
   auto fixed = r.reloadIfChanged(*old);
   ASSERT_TRUE(fixed.ok()) << fixed.error().describe();
   EXPECT_EQ(r.compileStats().compilations, 2u) << "the fixed text was compiled before";
+}
+
+// A broken edit polled by hot reload compiled again on every poll; now the
+// failure is remembered with its includes (found and missing) and the same
+// error comes back without compiling, until a file it read or missed changes.
+TEST_F(RegistryCache, ABrokenShaderPolledCompilesOnce) {
+  write("common.hlsli", "float4 tint(float4 c) { return c * 0.5; }\n");
+  const fs::path fx = writeEffect("a", kTinted);
+  Registry r = registry();
+  auto old = mustLoad(r, fx);
+  ASSERT_TRUE(old);
+  write("common.hlsli", "float4 tint(float4 c) { return undefined_name; }\n");
+  std::string first;
+  for (int poll = 0; poll < 4; ++poll) {
+    auto broken = r.reloadIfChanged(*old);
+    ASSERT_FALSE(broken.ok());
+    if (poll == 0) first = broken.error().describe();
+    EXPECT_EQ(broken.error().describe(), first) << "poll " << poll;
+  }
+  std::cout << "  error seen 4 times: " << first << "\n";
+  EXPECT_EQ(r.compileStats().compilations, 2u) << "the broken text compiled once";
+  EXPECT_EQ(r.compileStats().failureHits, 3u);
+  // A missing include, then created: the remembered failure no longer holds.
+  write("a.hlsl", std::string("#include \"extra.hlsli\"\n") + kCopy);
+  for (int poll = 0; poll < 2; ++poll) EXPECT_FALSE(r.reloadIfChanged(*old).ok());
+  EXPECT_EQ(r.compileStats().compilations, 3u);
+  write("extra.hlsli", "// now here\n");
+  auto fixed = r.reloadIfChanged(*old);
+  ASSERT_TRUE(fixed.ok()) << fixed.error().describe();
+  EXPECT_TRUE(fixed->has_value());
+  EXPECT_EQ(r.compileStats().compilations, 4u);
 }
 
 TEST_F(RegistryCache, TouchWithoutChangeIsNotAReload) {

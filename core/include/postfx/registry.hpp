@@ -50,6 +50,7 @@ struct ShaderCacheStats {
   uint64_t memoryHits = 0;
   uint64_t diskHits = 0;
   uint64_t compilations = 0;  // calls into the compiler (failed ones too)
+  uint64_t failureHits = 0;   // a remembered failure returned without compiling
 };
 
 class Registry {

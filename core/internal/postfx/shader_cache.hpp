@@ -60,8 +60,12 @@ class ShaderCache {
   // compileShader(source, options), served from memory or disk when the
   // texts (main and included) are the ones compiled before. Includes resolve
   // through options.resolveInclude, or by compileShader's default rule (the
-  // includer's folder, then the built-in postfx/ headers). Errors are not
-  // cached. `dependencies` of the result are the current paths.
+  // includer's folder, then the built-in postfx/ headers). `dependencies` of
+  // the result are the current paths. A failed compile is remembered in
+  // memory (per key and path, with the includes it resolved and those it did
+  // not find): the same text with the same includes returns the same error
+  // without compiling (a broken shader polled by hot reload compiles once).
+  // A compile with a refused include is not remembered.
   Result<Compiled> compile(const ShaderSource& source, const CompileOptions& options = {});
 
   const Stats& stats() const { return stats_; }
@@ -76,6 +80,7 @@ class ShaderCache {
     std::string name;
     uint32_t includer = 0;
     uint64_t textHash = 0;
+    bool missing = false;  // not found (failed compiles only; never on disk)
   };
   struct Entry {
     std::vector<uint32_t> spirv;
@@ -90,11 +95,18 @@ class ShaderCache {
  private:
   std::optional<Compiled> validate(const Entry& entry, const ShaderSource& source,
                                    const CompileOptions& options) const;
+  bool sameIncludes(const std::vector<IncludeRecord>& includes, const ShaderSource& source,
+                    const CompileOptions& options) const;
   std::optional<Entry> readDisk(uint64_t key) const;
   void writeDisk(uint64_t key, const Entry& entry) const;
 
   std::filesystem::path diskDir_;
   std::unordered_map<uint64_t, Entry> memory_;
+  struct Failure {
+    std::vector<IncludeRecord> includes;
+    Error error;
+  };
+  std::unordered_map<std::string, Failure> failures_;  // by key and source path
   Stats stats_;
 };
 

@@ -138,24 +138,56 @@ Result<ShaderCache::Compiled> ShaderCache::compile(const ShaderSource& source, c
     }
   }
 
-  // Compile, recording each include's name, includer and text hash.
+  const std::string failureKey = std::to_string(key) + "\n" + source.path;
+  if (auto f = failures_.find(failureKey); f != failures_.end()) {
+    if (sameIncludes(f->second.includes, source, options)) {
+      ++stats_.failureHits;
+      return f->second.error;
+    }
+    failures_.erase(f);
+  }
+
+  // Compile, recording each include's name, includer and text hash (and, for
+  // a failure, the includes not found).
   Entry entry;
   Resolved seen;
+  bool refused = false;
   CompileOptions recording = options;
   recording.resolveInclude = [&](const std::string& name, const std::string& includer) {
     const uint32_t from = includerIndex(includer, source, seen);
     auto file = resolveInclude(options, name, includer, seen);
     if (file && !file->path.empty()) entry.includes.push_back({name, from, fnv1a64(file->text)});
+    if (!file) entry.includes.push_back({name, from, 0, true});
+    refused = refused || (file && file->path.empty());
     return file;
   };
   ++stats_.compilations;
   auto compiled = compileShader(source, recording);
-  if (!compiled) return compiled.error();
+  if (!compiled) {
+    if (!refused) failures_[failureKey] = {std::move(entry.includes), compiled.error()};
+    return compiled.error();
+  }
+  std::erase_if(entry.includes, [](const IncludeRecord& r) { return r.missing; });
   entry.spirv = compiled->spirv;
   entry.reflection = compiled->reflection;
   writeDisk(key, entry);
   memory_[key] = std::move(entry);
   return Compiled{std::move(*compiled), std::move(seen.stamps)};
+}
+
+// Whether the includes a failed compile recorded resolve as they did: the
+// found ones to the same texts, the missing ones still to nothing.
+bool ShaderCache::sameIncludes(const std::vector<IncludeRecord>& includes, const ShaderSource& source,
+                               const CompileOptions& options) const {
+  Resolved seen;
+  for (const IncludeRecord& inc : includes) {
+    if (inc.includer > seen.paths.size()) return false;
+    const std::string& from = inc.includer == 0 ? source.path : seen.paths[inc.includer - 1];
+    auto file = resolveInclude(options, inc.name, from, seen);
+    if (inc.missing ? file.has_value() : (!file || file->path.empty() || fnv1a64(file->text) != inc.textHash))
+      return false;
+  }
+  return true;
 }
 
 std::optional<ShaderCache::Entry> ShaderCache::readDisk(uint64_t key) const {
