@@ -18,6 +18,7 @@ const char* toString(ErrorCode code) {
     case ErrorCode::InvalidArgument: return "InvalidArgument";
     case ErrorCode::BackendError: return "BackendError";
     case ErrorCode::Unsupported: return "Unsupported";
+    case ErrorCode::DeviceLost: return "DeviceLost";
   }
   return "Unknown";
 }

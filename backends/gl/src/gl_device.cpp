@@ -21,12 +21,57 @@ GLuint createSampler(const GlFunctions& gl, GLint filter) {
 
 }  // namespace
 
+const char* glErrorName(GLenum e) {
+  switch (e) {
+    case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+    case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+    case GL_CONTEXT_LOST: return "GL_CONTEXT_LOST";
+    default: return "an unknown GL error";
+  }
+}
+
+Status GlDevice::Impl::takeErrors(std::string_view what) {
+  if (!checkErrors) return okStatus();
+  GLenum first = GL_NO_ERROR;
+  // An implementation may hold several flags; each read clears one. Bounded,
+  // since a lost context may keep answering GL_CONTEXT_LOST.
+  for (int i = 0; i < 8; ++i) {
+    const GLenum e = gl.GetError();
+    if (e == GL_NO_ERROR) break;
+    if (first == GL_NO_ERROR || e == GL_CONTEXT_LOST) first = e;
+    if (e == GL_CONTEXT_LOST) break;
+  }
+  if (first == GL_NO_ERROR) return okStatus();
+  if (first == GL_CONTEXT_LOST) {
+    if (lost.empty()) lost = std::string(what);
+    return usable(what);
+  }
+  return makeError(ErrorCode::BackendError,
+                   std::string(what) + ": GL reported " + glErrorName(first) +
+                       (first == GL_OUT_OF_MEMORY ? " (the GL's state is undefined after it; the host may recreate "
+                                                    "the context)"
+                                                  : ""));
+}
+
+Status GlDevice::Impl::usable(std::string_view what) const {
+  if (lost.empty()) return okStatus();
+  return makeError(ErrorCode::DeviceLost, std::string(what) + ": the GL context was lost (GL_CONTEXT_LOST during " +
+                                              lost + "); the device refuses all work: destroy the chains and the "
+                                              "device, then create a new context");
+}
+
 std::string quoteName(const std::string& name) {
   return "'" + (name.empty() ? std::string("(unnamed)") : name) + "'";
 }
 
 Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options) {
   auto impl = std::make_unique<GlDevice::Impl>();
+  impl->checkErrors = options.checkErrors;
   POSTFX_TRY(loadGlFunctions(options.getProcAddress, impl->gl));
   const GlFunctions& gl = impl->gl;
 
@@ -109,8 +154,11 @@ void GlDevice::Impl::deletePipeline(PipelineRecord& p) {
 const DeviceInfo& GlDevice::info() const { return impl_->info; }
 
 Status GlDevice::submit() {
+  POSTFX_TRY(impl_->usable("submit"));
   impl_->gl.Flush();
-  return okStatus();
+  // Once per frame: what the frame's draws (and anything since the last
+  // check) reported, e.g. GL_OUT_OF_MEMORY.
+  return impl_->takeErrors("submit");
 }
 
 const std::vector<std::string>& GlDevice::debugMessages() const { return impl_->debug.messages; }

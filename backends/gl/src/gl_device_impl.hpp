@@ -65,7 +65,15 @@ struct GlDevice::Impl {
   uint32_t nextPipeline = 1;
 
   DebugCapture debug;
+  bool checkErrors = true;  // DeviceOptions::checkErrors
+  std::string lost;         // non-empty once GL reported GL_CONTEXT_LOST: during what
 
+  // Reads (and so clears) GL's error flags: GL_NO_ERROR -> ok; GL_CONTEXT_LOST
+  // -> DeviceLost (and `lost` set); any other (GL_OUT_OF_MEMORY, ...) ->
+  // BackendError naming it and `what`.
+  Status takeErrors(std::string_view what);
+  // DeviceLost once the context was lost.
+  Status usable(std::string_view what) const;
   void deleteTexture(TextureRecord& t);
   void deletePipeline(PipelineRecord& p);
 };

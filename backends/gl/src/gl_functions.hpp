@@ -15,6 +15,7 @@ namespace postfx::gl {
 #define POSTFX_GL_FUNCTIONS(X)                                               \
   /* queries and fixed-function state */                                   \
   X(GetString, GETSTRING)                                                  \
+  X(GetError, GETERROR)                                                    \
   X(GetStringi, GETSTRINGI)                                                \
   X(GetIntegerv, GETINTEGERV)                                              \
   X(GetIntegeri_v, GETINTEGERI_V)                                          \

@@ -34,6 +34,7 @@ Status ensureFramebuffer(const GlFunctions& gl, TextureRecord& t, const Pipeline
 Status GlDevice::draw(const PassDesc& pass) {
   Impl& s = *impl_;
   const GlFunctions& gl = s.gl;
+  POSTFX_TRY(s.usable("draw"));  // GL errors of draws are read at submit()/download()
 
   auto pit = s.pipelines.find(pass.pipeline.id);
   if (pit == s.pipelines.end()) return checkDrawPipeline(pass, nullptr);

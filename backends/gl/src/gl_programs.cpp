@@ -94,6 +94,7 @@ Status checkDesc(const GlDevice::Impl& s, const PipelineDesc& d, const std::stri
 
 Result<PipelineHandle> GlDevice::createPipeline(const PipelineDesc& desc) {
   Impl& s = *impl_;
+  POSTFX_TRY(s.usable("createPipeline"));
   const GlFunctions& gl = s.gl;
   PipelineRecord p;
   p.name = desc.debugName.empty() ? std::string("(unnamed)") : desc.debugName;
@@ -146,6 +147,10 @@ Result<PipelineHandle> GlDevice::createPipeline(const PipelineDesc& desc) {
                                                     std::to_string(desc.uniformBytes) +
                                                     " bytes) failed for the uniform buffer");
     }
+  }
+  if (Status st = s.takeErrors(scope); !st) {
+    s.deletePipeline(p);
+    return st.error();
   }
   const uint32_t id = s.nextPipeline++;
   s.pipelines.emplace(id, std::move(p));

@@ -67,6 +67,7 @@ GlFormat glFormatOf(Format f) {
 
 Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
   Impl& s = *impl_;
+  POSTFX_TRY(s.usable("createTexture"));
   POSTFX_TRY(checkDesc(s, desc, "createTexture"));
   const GlFormat f = glFormatOf(desc.format);
   TextureRecord t;
@@ -88,6 +89,12 @@ Result<TextureHandle> GlDevice::createTexture(const TextureDesc& desc) {
   // Contents zero (transparent black) until uploaded or drawn, as on Vulkan:
   // GL leaves fresh storage undefined.
   s.gl.ClearTexImage(t.name, 0, f.format, f.type, nullptr);
+  if (Status st = s.takeErrors("createTexture " + std::to_string(desc.width) + "x" + std::to_string(desc.height) +
+                               " " + std::string(toString(desc.format)));
+      !st) {
+    s.gl.DeleteTextures(1, &t.name);
+    return st.error();
+  }
   const uint32_t id = s.nextTexture++;
   s.textures.emplace(id, t);
   return TextureHandle{id};
@@ -151,6 +158,7 @@ Result<uint32_t> GlDevice::nativeTexture(TextureHandle texture) const {
 
 Status GlDevice::upload(TextureHandle texture, std::span<const uint8_t> bytes) {
   Impl& s = *impl_;
+  POSTFX_TRY(s.usable("upload"));
   auto found = find(s, texture, "upload");
   if (!found.ok()) return found.error();
   const TextureRecord& t = **found;
@@ -165,11 +173,12 @@ Status GlDevice::upload(TextureHandle texture, std::span<const uint8_t> bytes) {
   PixelStoreGuard guard(s.gl);
   s.gl.TextureSubImage2D(t.name, 0, 0, 0, static_cast<GLsizei>(t.desc.width),
                          static_cast<GLsizei>(t.desc.height), f.format, f.type, bytes.data());
-  return okStatus();
+  return s.takeErrors("upload");
 }
 
 Status GlDevice::download(TextureHandle texture, std::span<uint8_t> bytes) {
   Impl& s = *impl_;
+  POSTFX_TRY(s.usable("download"));
   auto found = find(s, texture, "download");
   if (!found.ok()) return found.error();
   const TextureRecord& t = **found;
@@ -184,7 +193,7 @@ Status GlDevice::download(TextureHandle texture, std::span<uint8_t> bytes) {
   PixelStoreGuard guard(s.gl);
   // Synchronous: waits for the draws that wrote the texture (so submit() is implied).
   s.gl.GetTextureImage(t.name, 0, f.format, f.type, static_cast<GLsizei>(bytes.size()), bytes.data());
-  return okStatus();
+  return s.takeErrors("download");  // also what earlier draws reported
 }
 
 }  // namespace postfx::gl

@@ -21,10 +21,11 @@ State::~State() {
     // a wait failed; wait once more (device idle only when postfx owns it).
     // Host frames: the host promises they completed before it destroys the
     // device; waiting for the shared queue covers a host that did not wait.
+    // (A lost device returns at once from these waits.)
     if (ownsDevice) {
       vkDeviceWaitIdle(device);
     } else {
-      if (inFlight) vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+      if (inFlight) vkWaitForFences(device, 1, &fence, VK_TRUE, fenceTimeoutNs);
       if (hostFrame > 0) vkQueueWaitIdle(queue);
     }
     for (Retired& r : garbage) release(r.g);
@@ -51,26 +52,26 @@ State::~State() {
     }
     pipelines.clear();
     for (VkRenderPass rp : renderPasses) {
-      if (rp != VK_NULL_HANDLE) vkDestroyRenderPass(device, rp, nullptr);
+      if (rp != VK_NULL_HANDLE) vkDestroyRenderPass(device, rp, allocator);
     }
     for (VkSampler smp : samplers) {
-      if (smp != VK_NULL_HANDLE) vkDestroySampler(device, smp, nullptr);
+      if (smp != VK_NULL_HANDLE) vkDestroySampler(device, smp, allocator);
     }
     for (FrameSlot& slot : slots) {
-      for (const DescriptorPoolRec& p : slot.descriptorPools) vkDestroyDescriptorPool(device, p.pool, nullptr);
-      destroyHostBuffer(device, slot.uniforms);
+      for (const DescriptorPoolRec& p : slot.descriptorPools) vkDestroyDescriptorPool(device, p.pool, allocator);
+      destroyHostBuffer(device, allocator, slot.uniforms);
     }
-    destroyHostBuffer(device, staging);
-    destroyHostBuffer(device, readback);
-    if (fence != VK_NULL_HANDLE) vkDestroyFence(device, fence, nullptr);
-    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, nullptr);  // frees cmd
-    if (ownsDevice) vkDestroyDevice(device, nullptr);
+    destroyHostBuffer(device, allocator, staging);
+    destroyHostBuffer(device, allocator, readback);
+    if (fence != VK_NULL_HANDLE) vkDestroyFence(device, fence, allocator);
+    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, allocator);  // frees cmd
+    if (ownsDevice) vkDestroyDevice(device, allocator);
   }
   if (ownsDevice) {
     if (messenger != VK_NULL_HANDLE && destroyMessenger != nullptr) {
-      destroyMessenger(instance, messenger, nullptr);
+      destroyMessenger(instance, messenger, allocator);
     }
-    if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, nullptr);
+    if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, allocator);
   }
 }
 
@@ -94,11 +95,11 @@ Status State::initCommon() {
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset as a whole after each submission
   pi.queueFamilyIndex = queueFamily;
-  if (VkResult r = vkCreateCommandPool(device, &pi, nullptr, &commandPool); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateCommandPool(device, &pi, allocator, &commandPool); r != VK_SUCCESS) {
     commandPool = VK_NULL_HANDLE;
     return vkFailure("vkCreateCommandPool", "postfx command pool", r);
   }
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_allocatorATE_INFO};
   ai.commandPool = commandPool;
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
@@ -107,7 +108,7 @@ Status State::initCommon() {
     return vkFailure("vkAllocateCommandBuffers", "postfx command buffer", r);
   }
   VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  if (VkResult r = vkCreateFence(device, &fi, nullptr, &fence); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateFence(device, &fi, allocator, &fence); r != VK_SUCCESS) {
     fence = VK_NULL_HANDLE;
     return vkFailure("vkCreateFence", "postfx submission fence", r);
   }
@@ -119,7 +120,7 @@ Status State::initCommon() {
     si.minLod = si.maxLod = 0.0f;
     si.unnormalizedCoordinates = VK_FALSE;
     VkSampler& out = samplers[static_cast<size_t>(f)];
-    if (VkResult r = vkCreateSampler(device, &si, nullptr, &out); r != VK_SUCCESS) {
+    if (VkResult r = vkCreateSampler(device, &si, allocator, &out); r != VK_SUCCESS) {
       out = VK_NULL_HANDLE;
       return vkFailure("vkCreateSampler", f == Filter::Linear ? "linear sampler" : "nearest sampler", r);
     }
@@ -128,7 +129,7 @@ Status State::initCommon() {
   // on their first draw.
   slots.resize(1 + size_t(framesInFlight));
   for (FrameSlot& slot : slots) slot.descriptorPools.reserve(16);
-  auto ring = createHostBuffer(device, memProps, 64 * 1024, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+  auto ring = createHostBuffer(device, allocator, memProps, 64 * 1024, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                false, "uniform ring buffer");
   if (!ring) return ring.error();
   slots[0].uniforms = *ring;
@@ -136,50 +137,77 @@ Status State::initCommon() {
   return okStatus();
 }
 
+Status State::usable(std::string_view caller) const {
+  if (lost.empty()) return okStatus();
+  return makeError(ErrorCode::DeviceLost, std::string(caller) + ": the Vulkan device was lost (" + lost +
+                                              " returned VK_ERROR_DEVICE_LOST); it refuses all work: destroy "
+                                              "the chains and the device, then create new ones");
+}
+
+Error State::failure(std::string_view call, std::string_view subject, VkResult r) {
+  if (r == VK_ERROR_DEVICE_LOST && lost.empty()) lost = std::string(call) + " in " + std::string(subject);
+  return vkFailure(call, subject, r);
+}
+
 Status State::beginRecording() {
   if (recording) return okStatus();
-  if (inFlight) {
-    return makeError(ErrorCode::BackendError,
-                     "cannot record: waiting for postfx's previous submission failed earlier");
-  }
+  POSTFX_TRY(usable("record"));
+  POSTFX_TRY(finishInFlight("record"));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   if (VkResult r = vkBeginCommandBuffer(cmd, &bi); r != VK_SUCCESS) {
-    return vkFailure("vkBeginCommandBuffer", "postfx command buffer", r);
+    return failure("vkBeginCommandBuffer", "postfx command buffer", r);
   }
   recording = true;
   return okStatus();
 }
 
-Status State::submitAndWait(const char* caller) {
-  if (!recording) return okStatus();
-  recording = false;
-  Status result = okStatus();
-  if (VkResult r = vkEndCommandBuffer(cmd); r != VK_SUCCESS) {
-    result = vkFailure("vkEndCommandBuffer", caller, r);
-  } else {
-    VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    si.commandBufferCount = 1;
-    si.pCommandBuffers = &cmd;
-    if (VkResult r2 = vkQueueSubmit(queue, 1, &si, fence); r2 != VK_SUCCESS) {
-      result = vkFailure("vkQueueSubmit", caller, r2);
-    } else {
-      inFlight = true;
-      if (VkResult r3 = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX); r3 != VK_SUCCESS) {
-        // The work may still be running: keep everything alive (~State waits again).
-        return vkFailure("vkWaitForFences", caller, r3);
-      }
-      inFlight = false;
-      if (VkResult r4 = vkResetFences(device, 1, &fence); r4 != VK_SUCCESS) {
-        result = vkFailure("vkResetFences", caller, r4);
-      }
-    }
-  }
+void State::discardRecording() {
   vkResetCommandPool(device, commandPool, 0);
   resetSlot(slots[0]);
   for (Retired& r : garbage) r.ownWork = false;
   releaseCompleted();
+}
+
+Status State::finishInFlight(const char* caller) {
+  if (!inFlight) return okStatus();
+  VkResult r = hooked("vkWaitForFences");
+  if (r == VK_SUCCESS) r = vkWaitForFences(device, 1, &fence, VK_TRUE, fenceTimeoutNs);
+  if (r == VK_TIMEOUT) {
+    // The work may still be running: everything it uses stays alive, and the
+    // next call (or ~State) waits for it again.
+    return makeError(ErrorCode::BackendError,
+                     std::string(caller) + ": postfx's submission did not complete within " +
+                         std::to_string(double(fenceTimeoutNs) * 1e-9) +
+                         " s (vkWaitForFences: VK_TIMEOUT); a later call waits for it again");
+  }
+  if (r != VK_SUCCESS) return failure("vkWaitForFences", caller, r);
+  inFlight = false;
+  Status result = okStatus();
+  if (VkResult r2 = vkResetFences(device, 1, &fence); r2 != VK_SUCCESS) result = failure("vkResetFences", caller, r2);
+  discardRecording();
   return result;
+}
+
+Status State::submitAndWait(const char* caller) {
+  POSTFX_TRY(usable(caller));
+  if (!recording) return finishInFlight(caller);
+  recording = false;
+  if (VkResult r = vkEndCommandBuffer(cmd); r != VK_SUCCESS) {
+    discardRecording();  // never ran
+    return failure("vkEndCommandBuffer", caller, r);
+  }
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VkResult r = hooked("vkQueueSubmit");
+  if (r == VK_SUCCESS) r = vkQueueSubmit(queue, 1, &si, fence);
+  if (r != VK_SUCCESS) {
+    discardRecording();  // never ran: its draws, uploads and clears are lost
+    return failure("vkQueueSubmit", caller, r);
+  }
+  inFlight = true;
+  return finishInFlight(caller);
 }
 
 Result<VkCommandBuffer> State::recordingBuffer() {
@@ -189,7 +217,7 @@ Result<VkCommandBuffer> State::recordingBuffer() {
 }
 
 void State::retire(Garbage g) {
-  Retired r{g, recording, hostFrame};
+  Retired r{g, recording || inFlight, hostFrame};
   if (!r.ownWork && r.hostFrame == 0) {
     release(r.g);
   } else {
@@ -213,14 +241,14 @@ void State::releaseCompleted() {
 }
 
 void State::release(Garbage& g) {
-  if (g.framebuffer != VK_NULL_HANDLE) vkDestroyFramebuffer(device, g.framebuffer, nullptr);
-  if (g.view != VK_NULL_HANDLE) vkDestroyImageView(device, g.view, nullptr);
-  if (g.image != VK_NULL_HANDLE) vkDestroyImage(device, g.image, nullptr);
-  if (g.memory != VK_NULL_HANDLE) vkFreeMemory(device, g.memory, nullptr);
-  if (g.pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device, g.pipeline, nullptr);
-  if (g.layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device, g.layout, nullptr);
-  if (g.setLayout != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device, g.setLayout, nullptr);
-  destroyHostBuffer(device, g.buffer);
+  if (g.framebuffer != VK_NULL_HANDLE) vkDestroyFramebuffer(device, g.framebuffer, allocator);
+  if (g.view != VK_NULL_HANDLE) vkDestroyImageView(device, g.view, allocator);
+  if (g.image != VK_NULL_HANDLE) vkDestroyImage(device, g.image, allocator);
+  if (g.memory != VK_NULL_HANDLE) vkFreeMemory(device, g.memory, allocator);
+  if (g.pipeline != VK_NULL_HANDLE) vkDestroyPipeline(device, g.pipeline, allocator);
+  if (g.layout != VK_NULL_HANDLE) vkDestroyPipelineLayout(device, g.layout, allocator);
+  if (g.setLayout != VK_NULL_HANDLE) vkDestroyDescriptorSetLayout(device, g.setLayout, allocator);
+  destroyHostBuffer(device, allocator, g.buffer);
   g = Garbage{};
 }
 
@@ -241,7 +269,12 @@ VulkanDevice::~VulkanDevice() = default;
 const DeviceInfo& VulkanDevice::info() const { return s_->info; }
 const std::vector<std::string>& VulkanDevice::debugMessages() const { return s_->messages; }
 void VulkanDevice::recordDebugMessage(std::string message) { s_->messages.push_back(std::move(message)); }
+void VulkanDevice::setFenceTimeout(uint64_t nanoseconds) { s_->fenceTimeoutNs = nanoseconds; }
+void VulkanDevice::setResultHookForTesting(std::function<VkResult(std::string_view)> hook) {
+  s_->resultHook = std::move(hook);
+}
 Status VulkanDevice::submit() {
+  POSTFX_TRY(s_->usable("submit"));
   // Inside a host frame the draws are in the host's command buffer: the
   // host submits it. (Uploads inside a frame were submitted already.)
   if (s_->hostCmd != VK_NULL_HANDLE) return okStatus();
@@ -253,6 +286,7 @@ Status VulkanDevice::beginFrame(VkCommandBuffer commandBuffer) {
   if (commandBuffer == VK_NULL_HANDLE) return makeError(ErrorCode::InvalidArgument, "beginFrame: null command buffer");
   if (s.hostCmd != VK_NULL_HANDLE)
     return makeError(ErrorCode::InvalidArgument, "beginFrame: already inside a host frame (call endFrame first)");
+  POSTFX_TRY(s.usable("beginFrame"));
   // postfx's own pending work goes to the queue first, so it precedes the frame.
   POSTFX_TRY(s.submitAndWait("beginFrame"));
   s.hostFrame += 1;
@@ -275,6 +309,8 @@ bool VulkanDevice::readsBackWithinFrame() const { return s_->hostCmd == VK_NULL_
 
 Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options) {
   auto state = std::make_unique<detail::State>();  // address is the messenger's user data
+  state->allocator = options.allocator;
+  state->fenceTimeoutNs = options.fenceTimeoutNs;
   POSTFX_TRY(detail::createHeadlessObjects(*state, options));
   POSTFX_TRY(state->initCommon());
   return std::unique_ptr<VulkanDevice>(new VulkanDevice(std::move(state)));
@@ -307,6 +343,8 @@ Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host) {
                                                      std::to_string(host.framesInFlight));
   }
   state->framesInFlight = host.framesInFlight;
+  state->allocator = host.allocator;
+  state->fenceTimeoutNs = host.fenceTimeoutNs;
   POSTFX_TRY(state->initCommon());
   return std::unique_ptr<VulkanDevice>(new VulkanDevice(std::move(state)));
 }

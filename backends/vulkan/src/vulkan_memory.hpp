@@ -27,9 +27,11 @@ Result<uint32_t> findMemoryType(const VkPhysicalDeviceMemoryProperties& props, u
 
 // A mapped HOST_VISIBLE buffer; HOST_COHERENT is required unless
 // `allowNonCoherent` (then HOST_CACHED is preferred and callers invalidate).
-Result<HostBuffer> createHostBuffer(VkDevice device, const VkPhysicalDeviceMemoryProperties& props,
-                                    VkDeviceSize size, VkBufferUsageFlags usage,
-                                    bool allowNonCoherent, std::string_view what);
-void destroyHostBuffer(VkDevice device, HostBuffer& b);
+// `allocator` (may be null) goes to every create/allocate/free/destroy call.
+// On failure nothing is left behind.
+Result<HostBuffer> createHostBuffer(VkDevice device, const VkAllocationCallbacks* allocator,
+                                    const VkPhysicalDeviceMemoryProperties& props, VkDeviceSize size,
+                                    VkBufferUsageFlags usage, bool allowNonCoherent, std::string_view what);
+void destroyHostBuffer(VkDevice device, const VkAllocationCallbacks* allocator, HostBuffer& b);
 
 }  // namespace postfx::vulkan::detail

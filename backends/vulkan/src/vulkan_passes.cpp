@@ -30,7 +30,7 @@ Result<VkDeviceSize> State::allocateUniforms(std::span<const uint8_t> bytes) {
     // retired until that work completes; the new one is twice as large.
     VkDeviceSize size = std::max<VkDeviceSize>(f.uniforms.size * 2, 64 * 1024);
     while (size < alignUp(bytes.size(), align)) size *= 2;
-    auto nb = createHostBuffer(device, memProps, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, false,
+    auto nb = createHostBuffer(device, allocator, memProps, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, false,
                                "uniform ring buffer");
     if (!nb) return nb.error();
     if (f.uniforms.buffer != VK_NULL_HANDLE) {
@@ -63,13 +63,13 @@ Result<VkDescriptorSet> State::allocateDescriptorSet(const PipelineRec& p) {
     ci.poolSizeCount = 2;
     ci.pPoolSizes = sizes;
     DescriptorPoolRec d{VK_NULL_HANDLE, kPoolSets, kPoolUniforms, kPoolSamplers};
-    if (VkResult r = vkCreateDescriptorPool(device, &ci, nullptr, &d.pool); r != VK_SUCCESS) {
+    if (VkResult r = vkCreateDescriptorPool(device, &ci, allocator, &d.pool); r != VK_SUCCESS) {
       return vkFailure("vkCreateDescriptorPool", p.debugName, r);
     }
     descriptorPools.push_back(d);
   }
   DescriptorPoolRec& d = descriptorPools[descriptorPoolIndex];
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_allocatorATE_INFO};
   ai.descriptorPool = d.pool;
   ai.descriptorSetCount = 1;
   ai.pSetLayouts = &p.setLayout;
@@ -102,6 +102,7 @@ using detail::TextureRec;
 
 Status VulkanDevice::draw(const PassDesc& pass) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("draw"));
   auto pit = s.pipelines.find(pass.pipeline.id);
   if (pit == s.pipelines.end()) return checkDrawPipeline(pass, nullptr);
   const PipelineRec& p = pit->second;

@@ -14,13 +14,13 @@ namespace postfx::vulkan {
 namespace detail {
 namespace {
 
-Result<VkShaderModule> makeModule(VkDevice device, std::span<const uint32_t> words,
+Result<VkShaderModule> makeModule(VkDevice device, const VkAllocationCallbacks* allocator, std::span<const uint32_t> words,
                                   const std::string& what) {
   VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   ci.codeSize = words.size() * sizeof(uint32_t);
   ci.pCode = words.data();
   VkShaderModule m = VK_NULL_HANDLE;
-  if (VkResult r = vkCreateShaderModule(device, &ci, nullptr, &m); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateShaderModule(device, &ci, allocator, &m); r != VK_SUCCESS) {
     return vkFailure("vkCreateShaderModule", what, r);
   }
   return m;
@@ -73,7 +73,7 @@ Result<VkRenderPass> State::renderPassFor(Format f) {
   ci.pSubpasses = &sub;
   ci.dependencyCount = 2;
   ci.pDependencies = deps;
-  if (VkResult r = vkCreateRenderPass(device, &ci, nullptr, &rp); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateRenderPass(device, &ci, allocator, &rp); r != VK_SUCCESS) {
     rp = VK_NULL_HANDLE;
     return vkFailure("vkCreateRenderPass", std::string("render pass for ") + std::string(toString(f)), r);
   }
@@ -86,6 +86,7 @@ using detail::PipelineRec;
 
 Result<PipelineHandle> VulkanDevice::createPipeline(const PipelineDesc& desc) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("createPipeline"));
   const PipelineHandle handle{s.nextPipelineId};
   const std::string name =
       desc.debugName.empty() ? "pipeline #" + std::to_string(handle.id) : desc.debugName;
@@ -122,23 +123,23 @@ Result<PipelineHandle> VulkanDevice::createPipeline(const PipelineDesc& desc) {
   VkDescriptorSetLayoutCreateInfo li{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   li.bindingCount = count;
   li.pBindings = bindings;
-  if (VkResult r = vkCreateDescriptorSetLayout(s.device, &li, nullptr, &partial.setLayout); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateDescriptorSetLayout(s.device, &li, s.allocator, &partial.setLayout); r != VK_SUCCESS) {
     partial.setLayout = VK_NULL_HANDLE;
     return fail(detail::vkFailure("vkCreateDescriptorSetLayout", name, r));
   }
   VkPipelineLayoutCreateInfo pli{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   pli.setLayoutCount = 1;
   pli.pSetLayouts = &partial.setLayout;
-  if (VkResult r = vkCreatePipelineLayout(s.device, &pli, nullptr, &partial.layout); r != VK_SUCCESS) {
+  if (VkResult r = vkCreatePipelineLayout(s.device, &pli, s.allocator, &partial.layout); r != VK_SUCCESS) {
     partial.layout = VK_NULL_HANDLE;
     return fail(detail::vkFailure("vkCreatePipelineLayout", name, r));
   }
 
-  auto vs = detail::makeModule(s.device, desc.vertexSpirv, name + " (vertex)");
+  auto vs = detail::makeModule(s.device, s.allocator, desc.vertexSpirv, name + " (vertex)");
   if (!vs) return fail(vs.error());
-  auto fs = detail::makeModule(s.device, desc.fragmentSpirv, name + " (fragment)");
+  auto fs = detail::makeModule(s.device, s.allocator, desc.fragmentSpirv, name + " (fragment)");
   if (!fs) {
-    vkDestroyShaderModule(s.device, *vs, nullptr);
+    vkDestroyShaderModule(s.device, *vs, s.allocator);
     return fail(fs.error());
   }
   VkPipelineShaderStageCreateInfo stages[2]{};
@@ -189,9 +190,9 @@ Result<PipelineHandle> VulkanDevice::createPipeline(const PipelineDesc& desc) {
   gi.renderPass = p.renderPass;
   gi.subpass = 0;
   const VkResult r =
-      vkCreateGraphicsPipelines(s.device, VK_NULL_HANDLE, 1, &gi, nullptr, &partial.pipeline);
-  vkDestroyShaderModule(s.device, *vs, nullptr);
-  vkDestroyShaderModule(s.device, *fs, nullptr);
+      vkCreateGraphicsPipelines(s.device, VK_NULL_HANDLE, 1, &gi, s.allocator, &partial.pipeline);
+  vkDestroyShaderModule(s.device, *vs, s.allocator);
+  vkDestroyShaderModule(s.device, *fs, s.allocator);
   if (r != VK_SUCCESS) {
     partial.pipeline = VK_NULL_HANDLE;
     return fail(detail::vkFailure("vkCreateGraphicsPipelines", name, r));

@@ -46,7 +46,7 @@ Error vkFailure(std::string_view call, std::string_view subject, VkResult r) {
   if (std::string_view(vkResultName(r)) == "VkResult (unnamed)") {
     msg += " " + std::to_string(static_cast<int>(r));
   }
-  return makeError(ErrorCode::BackendError, std::move(msg));
+  return makeError(r == VK_ERROR_DEVICE_LOST ? ErrorCode::DeviceLost : ErrorCode::BackendError, std::move(msg));
 }
 
 }  // namespace postfx::vulkan::detail

@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <functional>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -17,6 +18,7 @@
 
 #include "postfx/device.hpp"
 #include "postfx/device_checks.hpp"
+#include "postfx/vulkan/vulkan_device.hpp"
 #include "vulkan_formats.hpp"
 #include "vulkan_memory.hpp"
 
@@ -115,6 +117,17 @@ struct State {
   VkDevice device = VK_NULL_HANDLE;
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queueFamily = 0;
+  // The host's allocation callbacks (null: the driver's): passed to every
+  // create/allocate/free/destroy call postfx makes.
+  const VkAllocationCallbacks* allocator = nullptr;
+  uint64_t fenceTimeoutNs = kDefaultFenceTimeoutNs;
+  // Non-empty once a call returned VK_ERROR_DEVICE_LOST: which call. Every
+  // later call that would use the device is refused (usable()).
+  std::string lost;
+  // Test-only (VulkanDevice::setResultHookForTesting): consulted before the
+  // submission and fence calls; a result other than VK_SUCCESS is taken as
+  // the call's own, without making it.
+  std::function<VkResult(std::string_view call)> resultHook;
 
   VkPhysicalDeviceProperties props{};
   VkPhysicalDeviceMemoryProperties memProps{};
@@ -156,6 +169,14 @@ struct State {
   Status initCommon();            // properties, features, command pool, fence, samplers
   Status beginRecording();        // begins the command buffer unless already recording
   Status submitAndWait(const char* caller);  // no-op when nothing is recorded
+  // Waits (bounded by fenceTimeoutNs) for a submission whose wait failed or
+  // timed out earlier, then releases what it used; no-op when none is.
+  Status finishInFlight(const char* caller);
+  void discardRecording();  // the command buffer's work completed or never ran: reset for reuse
+  Status usable(std::string_view caller) const;  // DeviceLost once lost
+  // vkFailure, noting a VK_ERROR_DEVICE_LOST in `lost` first.
+  Error failure(std::string_view call, std::string_view subject, VkResult r);
+  VkResult hooked(std::string_view call) const { return resultHook ? resultHook(call) : VK_SUCCESS; }
   void retire(Garbage g);         // releases now, or once the work that may use it completed
   void releaseCompleted();        // releases what nothing pending can still use
   void release(Garbage& g);

@@ -60,7 +60,7 @@ Status createView(State& s, TextureRec& t, std::string_view what) {
   vi.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vi.format = t.vkFormat;
   vi.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-  if (VkResult r = vkCreateImageView(s.device, &vi, nullptr, &t.view); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateImageView(s.device, &vi, s.allocator, &t.view); r != VK_SUCCESS) {
     t.view = VK_NULL_HANDLE;
     return vkFailure("vkCreateImageView", what, r);
   }
@@ -78,8 +78,8 @@ Status checkSize(State& s, uint32_t w, uint32_t h, const char* caller) {
 Status ensureHostBuffer(State& s, HostBuffer& b, VkDeviceSize size, VkBufferUsageFlags usage,
                         bool allowNonCoherent, const char* what) {
   if (b.buffer != VK_NULL_HANDLE && b.size >= size) return okStatus();
-  destroyHostBuffer(s.device, b);
-  auto nb = createHostBuffer(s.device, s.memProps, size, usage, allowNonCoherent, what);
+  destroyHostBuffer(s.device, s.allocator, b);
+  auto nb = createHostBuffer(s.device, s.allocator, s.memProps, size, usage, allowNonCoherent, what);
   if (!nb) return nb.error();
   b = *nb;
   return okStatus();
@@ -107,7 +107,7 @@ Status State::ensureFramebuffer(TextureRec& t, VkRenderPass pass) {
   fi.width = t.desc.width;
   fi.height = t.desc.height;
   fi.layers = 1;
-  if (VkResult r = vkCreateFramebuffer(device, &fi, nullptr, &t.framebuffer); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateFramebuffer(device, &fi, allocator, &t.framebuffer); r != VK_SUCCESS) {
     t.framebuffer = VK_NULL_HANDLE;
     return vkFailure("vkCreateFramebuffer", "draw target", r);
   }
@@ -122,6 +122,7 @@ using detail::TextureRec;
 
 Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("createTexture"));
   POSTFX_TRY(detail::checkSize(s, desc.width, desc.height, "createTexture"));
   if (detail::formatIndex(desc.format) >= detail::kFormatCount) {
     return makeError(ErrorCode::InvalidArgument, "createTexture: unknown postfx::Format value");
@@ -145,7 +146,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
              VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ii.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   ii.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  if (VkResult r = vkCreateImage(s.device, &ii, nullptr, &t.image); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateImage(s.device, &ii, s.allocator, &t.image); r != VK_SUCCESS) {
     return detail::vkFailure("vkCreateImage", name, r);
   }
   auto fail = [&](Error e) -> Result<TextureHandle> {
@@ -153,7 +154,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
     g.image = t.image;
     g.memory = t.memory;
     g.view = t.view;
-    s.release(g);  // never used by recorded work
+    s.retire(g);  // at once, unless a submission that may still run (a timed-out wait) uses it
     return e;
   };
   VkMemoryRequirements req;
@@ -161,10 +162,10 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   auto type = detail::findMemoryType(s.memProps, req.memoryTypeBits, 0,
                                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, name);
   if (!type) return fail(type.error());
-  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_s.allocatorATE_INFO};
   ai.allocationSize = req.size;
   ai.memoryTypeIndex = *type;
-  if (VkResult r = vkAllocateMemory(s.device, &ai, nullptr, &t.memory); r != VK_SUCCESS) {
+  if (VkResult r = vkAllocateMemory(s.device, &ai, s.allocator, &t.memory); r != VK_SUCCESS) {
     t.memory = VK_NULL_HANDLE;
     return fail(detail::vkFailure("vkAllocateMemory", name, r));
   }
@@ -172,10 +173,11 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
     return fail(detail::vkFailure("vkBindImageMemory", name, r));
   }
   if (Status st = detail::createView(s, t, name); !st) return fail(st.error());
-  // Recorded in postfx's own command buffer, which reaches the queue before
-  // anything that can touch the texture: before postfx's later draws in it,
-  // before an upload (submitted at once), and, inside a host frame, submitted
-  // here, ahead of the host's command buffer.
+  // Recorded in postfx's own command buffer and submitted at once, so the
+  // texture reaches the queue initialised before anything can touch it
+  // (inside a host frame: ahead of the host's command buffer), and a
+  // submission that fails fails this call: no live texture is ever left
+  // with its clear and layout transition lost.
   if (Status st = s.beginRecording(); !st) return fail(st.error());
   VkCommandBuffer* cmd = &s.cmd;
   // Contents zero (transparent black) until uploaded or drawn: fresh memory
@@ -191,8 +193,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   detail::imageBarrier(*cmd, t.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
                        VK_ACCESS_TRANSFER_WRITE_BIT, detail::kUseStages, detail::kReadAccess);
-  if (s.hostCmd != VK_NULL_HANDLE)
-    if (Status st = s.submitAndWait("createTexture"); !st) return fail(st.error());
+  if (Status st = s.submitAndWait("createTexture"); !st) return fail(st.error());
   s.nameObject(VK_OBJECT_TYPE_IMAGE, detail::handleBits(t.image), name);
   s.textures.emplace(handle.id, t);
   ++s.nextTextureId;
@@ -201,6 +202,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
 
 Result<TextureHandle> VulkanDevice::importImage(const ImportedImage& image) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("importImage"));
   if (image.image == VK_NULL_HANDLE) {
     return makeError(ErrorCode::InvalidArgument, "importImage: ImportedImage::image is VK_NULL_HANDLE");
   }
@@ -261,6 +263,7 @@ Result<TextureDesc> VulkanDevice::describe(TextureHandle texture) const {
 
 Status VulkanDevice::upload(TextureHandle texture, std::span<const uint8_t> bytes) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("upload"));
   const TextureRec* t = s.findTexture(texture);
   if (t == nullptr) {
     return makeError(ErrorCode::InvalidHandle,
@@ -290,6 +293,7 @@ Status VulkanDevice::upload(TextureHandle texture, std::span<const uint8_t> byte
 
 Status VulkanDevice::download(TextureHandle texture, std::span<uint8_t> bytes) {
   detail::State& s = *s_;
+  POSTFX_TRY(s.usable("download"));
   if (s.hostCmd != VK_NULL_HANDLE) {
     return makeError(ErrorCode::InvalidArgument,
                      "download: inside a host frame (beginFrame..endFrame) the frame's draws have not run yet; "

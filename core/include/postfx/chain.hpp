@@ -14,6 +14,17 @@
 //   or the input's size/format changes.
 // - apply() after the first frame with an unchanged plan allocates no host
 //   memory and compiles nothing.
+// - Device failures (docs/architecture.md, "Failures"): when a device call
+//   fails, insert/apply/reloadChanged return its error and the chain is as it
+//   was: same effects, order and parameters; whatever the failed call created
+//   on the device is destroyed again (an effect's pipelines and lookups, a
+//   plan's targets, histories, output and pipelines); histories and
+//   generated lookups advance only with a frame that fully succeeded, so the
+//   next successful apply() gives the output the failed one would have. An
+//   error of code DeviceLost is final: the chain then refuses insert, apply
+//   and reloadChanged with a DeviceLost error naming the first loss (remove,
+//   queries and destruction still work); the host destroys the chain and the
+//   device and creates new ones.
 //
 // Threading and lifetime:
 // - The chain keeps references to the Device and the Registry it was made
@@ -187,6 +198,8 @@ class Chain {
                                                       const ParamOverrides& params);
   Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
   void invalidate();
+  Status refuseIfLost() const;          // DeviceLost once a device call reported a loss
+  void noteLoss(const Error& error);    // remembers a DeviceLost error
 
   Registry& registry_;
   ChainOptions options_;
@@ -197,6 +210,7 @@ class Chain {
   std::unique_ptr<Executor> executor_;    // realises and runs it (the only Device user)
   uint32_t compilations_ = 0;             // shader compilations caused by this chain (loads, fusion)
   uint32_t nextHandle_ = 1;
+  std::string lost_;  // the first DeviceLost error's message; empty while the device works
 };
 
 }  // namespace postfx

@@ -25,6 +25,8 @@ enum class ErrorCode {
   InvalidArgument,    // bad size, format, or call sequence
   BackendError,       // the graphics API reported a failure
   Unsupported,        // the device cannot do what was asked
+  DeviceLost,         // the device (or GL context) was lost: it, and every chain on it, refuse
+                      // all further work; the host destroys them and creates new ones
 };
 
 const char* toString(ErrorCode code);

@@ -26,6 +26,17 @@ Chain::~Chain() {
   for (auto& e : effects_) executor_->release(e->objects);
 }
 
+Status Chain::refuseIfLost() const {
+  if (lost_.empty()) return okStatus();
+  return makeError(ErrorCode::DeviceLost, "the chain's device was lost (" + lost_ +
+                                              "); the chain refuses all work: destroy it and the device, "
+                                              "then create new ones");
+}
+
+void Chain::noteLoss(const Error& error) {
+  if (error.code == ErrorCode::DeviceLost && lost_.empty()) lost_ = error.message;
+}
+
 void Chain::invalidate() {
   program_.reset();
   executor_->invalidate();
@@ -66,6 +77,7 @@ Result<size_t> Chain::resolvePosition(const Position& where) const {
 }
 
 Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverrides& params, Position where) {
+  POSTFX_TRY(refuseIfLost());
   auto position = resolvePosition(where);
   if (!position) return position.error();
   const size_t compiledBefore = registry_.compileStats().compilations;
@@ -73,7 +85,10 @@ Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverr
   compilations_ += uint32_t(registry_.compileStats().compilations - compiledBefore);
   if (!def) return def.error();
   auto inst = instantiate(*def, params);
-  if (!inst) return inst.error();
+  if (!inst) {
+    noteLoss(inst.error());
+    return inst.error();
+  }
   (*inst)->handle = EffectHandle{nextHandle_++};
   const EffectHandle handle = (*inst)->handle;
   effects_.insert(effects_.begin() + std::ptrdiff_t(*position), std::move(*inst));
@@ -83,6 +98,10 @@ Result<EffectHandle> Chain::insert(std::string_view nameOrPath, const ParamOverr
 
 Chain::ReloadReport Chain::reloadChanged() {
   ReloadReport report;
+  if (Status lost = refuseIfLost(); !lost) {
+    report.errors.push_back(lost.error());
+    return report;
+  }
   for (auto& slot : effects_) {
     const size_t compiledBefore = registry_.compileStats().compilations;
     auto fresh = registry_.reloadIfChanged(*slot->def);
@@ -104,6 +123,7 @@ Chain::ReloadReport Chain::reloadChanged() {
     }
     auto inst = instantiate(**fresh, keep);
     if (!inst) {
+      noteLoss(inst.error());
       report.errors.push_back(inst.error());
       continue;
     }
@@ -237,12 +257,23 @@ Result<Plan> Chain::plan(const TextureDesc& input) {
 }
 
 Result<TextureHandle> Chain::apply(const FrameInputs& frame) {
+  POSTFX_TRY(refuseIfLost());
   auto inputDesc = executor_->describe(frame.color);
-  if (!inputDesc) return inputDesc.error();
+  if (!inputDesc) {
+    noteLoss(inputDesc.error());
+    return inputDesc.error();
+  }
   auto program = programFor(*inputDesc);
   if (!program) return program.error();
-  if (!executor_->realised()) POSTFX_TRY(executor_->realise(**program, effects_));
-  return executor_->run(**program, effects_, frame);
+  if (!executor_->realised()) {
+    if (Status realised = executor_->realise(**program, effects_); !realised) {
+      noteLoss(realised.error());
+      return realised.error();
+    }
+  }
+  auto out = executor_->run(**program, effects_, frame);
+  if (!out) noteLoss(out.error());
+  return out;
 }
 
 std::span<const IterationReport> Chain::lastIterations() const {

@@ -8,6 +8,14 @@
 // Contract: realise(program) before run(program); a new program (the chain
 // replanned) needs invalidate() first. Between realise and the next
 // invalidate, run() allocates nothing on the host heap.
+//
+// Failures: a failed createObjects() or realise() destroys every device
+// object it created before returning the error (the pool's new targets,
+// histories, the output, pipelines), so the device holds what it held
+// before the call (less what the new program no longer needed). A failed
+// run() leaves the realised program in place: histories flip and resources
+// count as uploaded only once a frame fully succeeded, so the next run()
+// redraws the whole frame from the same state.
 #pragma once
 
 #include <array>
@@ -81,6 +89,11 @@ class Executor {
   Status realiseHistories(const Program& program, Effects effects);
   Status realiseOutput(const Program& program);
   Status realiseDetector(const Program& program);
+  Status realiseSteps(const Program& program, Effects effects);
+  // Destroys what the failed realisation made (madeTextures_/madePipelines_
+  // and the pool's fresh targets) and clears every slot that named it.
+  void undoRealise(Effects effects);
+  void forgetPipeline(PipelineHandle pipeline, Effects effects);
   void bindPass(const Program& program, Effects effects, size_t pass, const FrameInputs& frame);
   TextureHandle targetOf(const Program& program, Effects effects, uint32_t value) const;
   Status runRepeated(const Program& program, size_t pass);
@@ -103,6 +116,9 @@ class Executor {
   std::vector<TextureHandle> repeatedResult_;  // per value: where a repeated pass left its result
   std::vector<IterationReport> reports_;
   std::array<uint8_t, 16> readback_{};         // the detector's 1×1 RGBA32F result
+  // Made by the realisation under way (undone if it fails).
+  std::vector<TextureHandle> madeTextures_;
+  std::vector<PipelineHandle> madePipelines_;
 };
 
 }  // namespace postfx

@@ -62,7 +62,9 @@ Result<PipelineHandle> Executor::createPassPipeline(const EffectInstance& inst, 
   desc.uniformBytes = cp.reflection.uniformBytes;
   desc.targetFormat = format;
   desc.debugName = inst.def->desc.name + "." + cp.desc.name;
-  return device_.createPipeline(desc);
+  auto p = device_.createPipeline(desc);
+  if (p) madePipelines_.push_back(*p);
+  return p;
 }
 
 Result<PipelineHandle> Executor::pipelineFor(EffectInstance& inst, size_t passIndex, Format format) {
@@ -90,6 +92,7 @@ Result<PipelineHandle> Executor::variantPipeline(const EffectInstance& inst,
 Status Executor::createObjects(EffectInstance& inst, Format intermediateFormat) {
   EffectObjects& objects = inst.objects;
   const EffectDescription& d = inst.def->desc;
+  madePipelines_.clear();  // released with `objects` on failure, kept by it on success
   auto fail = [&](Error e) -> Status {
     release(objects);
     return e;

@@ -22,6 +22,7 @@ Result<PipelineHandle> Executor::fusedPipeline(const std::shared_ptr<const Fused
   desc.debugName = "fused";
   auto p = device_.createPipeline(desc);
   if (!p) return p.error();
+  madePipelines_.push_back(*p);
   slot = *p;
   return slot;
 }
@@ -37,6 +38,7 @@ Status Executor::realiseHistories(const Program& program, Effects effects) {
       auto tex = device_.createTexture(ref.desc);
       if (!tex) return tex.error();
       t = *tex;
+      madeTextures_.push_back(t);
       // Defined contents before the first frame: zero.
       POSTFX_TRY(device_.upload(t, std::vector<uint8_t>(textureBytes(ref.desc), 0)));
     }
@@ -55,6 +57,7 @@ Status Executor::realiseOutput(const Program& program) {
   auto tex = device_.createTexture(program.plan.outputDesc);
   if (!tex) return tex.error();
   output_ = *tex;
+  madeTextures_.push_back(output_);
   outputDesc_ = program.plan.outputDesc;
   return okStatus();
 }
@@ -76,6 +79,7 @@ Status Executor::realiseDetector(const Program& program) {
     desc.debugName = name;
     auto p = device_.createPipeline(desc);
     if (!p) return p.error();
+    madePipelines_.push_back(*p);
     *slot = *p;
   }
   return okStatus();
@@ -83,6 +87,47 @@ Status Executor::realiseDetector(const Program& program) {
 
 Status Executor::realise(const Program& program, Effects effects) {
   realised_ = false;
+  madeTextures_.clear();
+  madePipelines_.clear();
+  Status status = realiseSteps(program, effects);
+  if (!status) undoRealise(effects);
+  pool_.commit();
+  madeTextures_.clear();
+  madePipelines_.clear();
+  if (status) realised_ = true;
+  return status;
+}
+
+void Executor::forgetPipeline(PipelineHandle h, Effects effects) {
+  auto clear = [h](PipelineHandle& slot) {
+    if (slot == h) slot = {};
+  };
+  for (auto& f : fused_) std::for_each(f.pipelines.begin(), f.pipelines.end(), clear);
+  for (auto& v : variants_) std::for_each(v.pipelines.begin(), v.pipelines.end(), clear);
+  for (const auto& inst : effects)
+    for (auto& perFormat : inst->objects.pipelines) std::for_each(perFormat.begin(), perFormat.end(), clear);
+  clear(countChangedPipeline_);
+  clear(sumBlocksPipeline_);
+}
+
+void Executor::undoRealise(Effects effects) {
+  for (PipelineHandle h : madePipelines_) {
+    forgetPipeline(h, effects);
+    device_.destroyPipeline(h);
+  }
+  for (TextureHandle t : madeTextures_) {
+    if (output_ == t) output_ = {}, outputDesc_ = {};
+    for (const auto& inst : effects)
+      for (auto& h : inst->objects.history)
+        for (TextureHandle& slot : h.texture)
+          if (slot == t) slot = {};
+    device_.destroyTexture(t);
+  }
+  pool_.rollback();
+  targets_.clear();
+}
+
+Status Executor::realiseSteps(const Program& program, Effects effects) {
   pool_.releaseAll();
   targets_.clear();
   for (const PlanTarget& t : program.plan.targets) {
@@ -121,7 +166,6 @@ Status Executor::realise(const Program& program, Effects effects) {
   POSTFX_TRY(realiseDetector(program));
   repeatedResult_.assign(program.passes.size(), TextureHandle{});
   reports_ = program.reports;
-  realised_ = true;
   return okStatus();
 }
 

@@ -19,7 +19,7 @@ Result<TextureHandle> TargetPool::acquire(const TextureDesc& desc) {
   }
   auto t = device_.createTexture(desc);
   if (!t) return t.error();
-  entries_.push_back({desc, *t, true});
+  entries_.push_back({desc, *t, true, true});
   return *t;
 }
 
@@ -32,6 +32,17 @@ void TargetPool::trim() {
       ++i;
     }
   }
+}
+
+void TargetPool::commit() {
+  for (auto& e : entries_) e.fresh = false;
+}
+
+void TargetPool::rollback() {
+  std::erase_if(entries_, [&](const Entry& e) {
+    if (e.fresh) device_.destroyTexture(e.texture);
+    return e.fresh;
+  });
 }
 
 uint64_t TargetPool::bytes() const {

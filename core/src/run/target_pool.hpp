@@ -23,6 +23,10 @@ class TargetPool {
   Result<TextureHandle> acquire(const TextureDesc& desc);
   // Destroys the free textures.
   void trim();
+  // The textures acquire() created since the last commit() are kept
+  // (commit) or destroyed again (rollback: a realisation that failed).
+  void commit();
+  void rollback();
 
   size_t textureCount() const { return entries_.size(); }
   uint64_t bytes() const;
@@ -32,6 +36,7 @@ class TargetPool {
     TextureDesc desc;
     TextureHandle texture;
     bool inUse = false;
+    bool fresh = false;  // created since the last commit()
   };
   Device& device_;
   std::vector<Entry> entries_;

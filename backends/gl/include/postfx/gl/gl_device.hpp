@@ -38,8 +38,18 @@
 //                 installs a debug callback for the device's lifetime (the
 //                 previous callback is chained to, and restored with both
 //                 enables by the destructor).
-//   Never touched: the read framebuffer, texture unit 0, the GL error flag
-//   (failures are detected through object queries, not glGetError).
+//   Never touched: the read framebuffer, texture unit 0.
+// - Errors (DeviceOptions::checkErrors): GL's error flags are read, and so
+//   cleared, once at the end of createTexture, createPipeline, upload,
+//   download and submit (so a frame's draws are checked once, at its
+//   submit()). Contract: the host calls postfx with the flags clear
+//   (glGetError() == GL_NO_ERROR); a flag postfx finds set is reported as the
+//   failure of the call that found it. GL_OUT_OF_MEMORY (or any other error)
+//   -> BackendError naming it; the call's new object, if any, is deleted
+//   again (GL's state is undefined after an out-of-memory: the host may
+//   recreate the context). GL_CONTEXT_LOST -> DeviceLost, and from then on
+//   every call that would use the context returns DeviceLost; destroy* and
+//   destruction still work. KHR_debug capture, when on, also records them.
 // - Threading/context contract: the device uses the context current on the
 //   calling thread at createDevice; every call, destruction included, must be
 //   made on a thread where that same context is current. Not thread-safe.
@@ -75,6 +85,9 @@ struct DeviceOptions {
   // Install a KHR_debug callback (the context should be a debug context)
   // collecting ERROR-type and HIGH-severity messages into debugMessages().
   bool captureDebugOutput = false;
+  // Read glGetError where the checklist's "Errors" says; false leaves GL's
+  // error flags to the host (errors then go unnoticed by postfx).
+  bool checkErrors = true;
 };
 
 class GlDevice final : public postfx::Device {

@@ -59,7 +59,26 @@
 //     descriptor pools and release lists only grow during warm-up).
 // [x] Errors: every fallible call returns Result/Status naming what failed
 //     (e.g. "vkCreateGraphicsPipelines failed for 'sepia.main':
-//     VK_ERROR_..."); nothing throws or aborts.
+//     VK_ERROR_OUT_OF_HOST_MEMORY"); nothing throws or aborts. A failed call
+//     leaves nothing behind: the objects it had created are destroyed (or,
+//     while submitted work may still use them, released once it completed),
+//     and the device stays usable.
+// [x] Host memory: HeadlessOptions/HostContext::allocator (the host's
+//     VkAllocationCallbacks) is passed to every vkCreate*/vkAllocateMemory/
+//     vkFree*/vkDestroy* call postfx makes (headless: the instance and
+//     device too). An allocation it refuses surfaces as an error value naming
+//     VK_ERROR_OUT_OF_HOST_MEMORY; once every chain is destroyed and the
+//     device has submitted, only the device's own objects remain allocated,
+//     and none once the device is destroyed.
+// [x] Bounded waits: every fence wait gives up after fenceTimeoutNs
+//     (kDefaultFenceTimeoutNs, 20 s, unless set) with a BackendError naming
+//     VK_TIMEOUT. The work may still be running: its objects stay alive and
+//     the next call waits for it again (recovering when it completed).
+// [x] Device loss: a VK_ERROR_DEVICE_LOST from any call returns a DeviceLost
+//     error, and from then on every call that would use the device (create,
+//     upload, download, draw, submit, beginFrame) returns DeviceLost naming
+//     the call that lost it; destroy*, describe and destruction still work.
+//     There is no recovery: the host destroys the chains and the device.
 // [ ] Not done: multiple queues, async compute, MSAA, mip maps, semaphores
 //     owned by postfx, thread safety (one device = one thread at a time),
 //     memory sub-allocation.
@@ -69,6 +88,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -77,12 +97,18 @@
 
 namespace postfx::vulkan {
 
+// How long postfx waits for its own submission before it returns VK_TIMEOUT.
+inline constexpr uint64_t kDefaultFenceTimeoutNs = 20'000'000'000ull;
+
 struct HeadlessOptions {
   // Require VK_LAYER_KHRONOS_validation; creation fails with an Unsupported
   // error naming the layer when it is not installed.
   bool validation = true;
   // Optional: pick the first physical device whose name contains this.
   std::string deviceNameSubstring;
+  // Optional host allocation callbacks (must outlive the device).
+  const VkAllocationCallbacks* allocator = nullptr;
+  uint64_t fenceTimeoutNs = kDefaultFenceTimeoutNs;
 };
 
 // Objects the host already created; postfx never destroys them. The device
@@ -96,6 +122,10 @@ struct HostContext {
   uint32_t queueFamilyIndex = 0;
   // Host frames (beginFrame) the host may have in flight at once, 1..16.
   uint32_t framesInFlight = 2;
+  // Optional: the callbacks postfx passes to the Vulkan objects it creates
+  // (usually the host's own; must outlive the device).
+  const VkAllocationCallbacks* allocator = nullptr;
+  uint64_t fenceTimeoutNs = kDefaultFenceTimeoutNs;
 };
 
 // An image the host owns. Contract: it is in
@@ -169,6 +199,14 @@ class VulkanDevice final : public postfx::Device {
   // the host forwards its messages through recordDebugMessage).
   const std::vector<std::string>& debugMessages() const;
   void recordDebugMessage(std::string message);
+
+  // The bound on every fence wait from now on (see "Bounded waits").
+  void setFenceTimeout(uint64_t nanoseconds);
+  // Test-only: `hook(call)` is consulted before each vkQueueSubmit and
+  // vkWaitForFences postfx makes; a result other than VK_SUCCESS is taken as
+  // that call's result without making it (e.g. VK_ERROR_DEVICE_LOST,
+  // VK_TIMEOUT). Empty: none.
+  void setResultHookForTesting(std::function<VkResult(std::string_view call)> hook);
 
  private:
   explicit VulkanDevice(std::unique_ptr<detail::State> state);
