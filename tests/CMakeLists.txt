@@ -154,6 +154,20 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   endforeach()
   gtest_discover_tests(postfx_gpu_tests TEST_PREFIX "cross." TEST_FILTER "*CrossBackend*"
     DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cross" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  # Fault injection at every device call, Vulkan allocation failures, device
+  # loss and GL errors (docs/architecture.md, "Failures"): its own binary.
+  add_executable(postfx_fault_tests
+    gpu/fault_injection_test.cpp
+    gpu/device_failures_test.cpp
+    support/faulty_device.cpp
+    support/fault_sequence.cpp)
+  target_link_libraries(postfx_fault_tests PRIVATE postfx_test_support GTest::gtest_main)
+  postfx_warnings(postfx_fault_tests)
+  # Mesa's shader cache stays on here: every sweep recompiles the same few
+  # pipelines once per injected fault (K times), which the cache makes cheap;
+  # the other GPU binaries, cache off, see every compile's warnings.
+  gtest_discover_tests(postfx_fault_tests TEST_PREFIX "fault." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "vulkan;glspirv;glglsl")
 endif()
 
 # --- The demo's hosts (DemoBackend), headless with validation -------------------

@@ -64,14 +64,14 @@ State::~State() {
     destroyHostBuffer(device, allocator, staging);
     destroyHostBuffer(device, allocator, readback);
     if (fence != VK_NULL_HANDLE) vkDestroyFence(device, fence, allocator);
-    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, allocator);  // frees cmd
-    if (ownsDevice) vkDestroyDevice(device, allocator);
+    if (commandPool != VK_NULL_HANDLE) vkDestroyCommandPool(device, commandPool, nullptr);  // frees cmd
+    if (ownsDevice) vkDestroyDevice(device, nullptr);
   }
   if (ownsDevice) {
     if (messenger != VK_NULL_HANDLE && destroyMessenger != nullptr) {
-      destroyMessenger(instance, messenger, allocator);
+      destroyMessenger(instance, messenger, nullptr);
     }
-    if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, allocator);
+    if (instance != VK_NULL_HANDLE) vkDestroyInstance(instance, nullptr);
   }
 }
 
@@ -95,11 +95,15 @@ Status State::initCommon() {
   VkCommandPoolCreateInfo pi{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pi.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;  // reset as a whole after each submission
   pi.queueFamilyIndex = queueFamily;
-  if (VkResult r = vkCreateCommandPool(device, &pi, allocator, &commandPool); r != VK_SUCCESS) {
+  // The driver's allocator, not the host's: a pool's allocator also serves
+  // the recording of commands, inside vkCmd* calls that cannot return an
+  // error, and lavapipe 22 crashes instead of reporting it at
+  // vkEndCommandBuffer.
+  if (VkResult r = vkCreateCommandPool(device, &pi, nullptr, &commandPool); r != VK_SUCCESS) {
     commandPool = VK_NULL_HANDLE;
     return vkFailure("vkCreateCommandPool", "postfx command pool", r);
   }
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_allocatorATE_INFO};
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = commandPool;
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
@@ -178,8 +182,8 @@ Status State::finishInFlight(const char* caller) {
     // next call (or ~State) waits for it again.
     return makeError(ErrorCode::BackendError,
                      std::string(caller) + ": postfx's submission did not complete within " +
-                         std::to_string(double(fenceTimeoutNs) * 1e-9) +
-                         " s (vkWaitForFences: VK_TIMEOUT); a later call waits for it again");
+                         std::to_string(fenceTimeoutNs / 1000000) +
+                         " ms (vkWaitForFences: VK_TIMEOUT); a later call waits for it again");
   }
   if (r != VK_SUCCESS) return failure("vkWaitForFences", caller, r);
   inFlight = false;

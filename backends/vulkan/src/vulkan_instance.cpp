@@ -172,7 +172,7 @@ Status createHeadlessObjects(State& s, const HeadlessOptions& options) {
   ii.ppEnabledLayerNames = layers.data();
   ii.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
   ii.ppEnabledExtensionNames = extensions.data();
-  if (VkResult r = vkCreateInstance(&ii, s.allocator, &s.instance); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateInstance(&ii, nullptr, &s.instance); r != VK_SUCCESS) {
     s.instance = VK_NULL_HANDLE;
     return vkFailure("vkCreateInstance", "headless instance", r);
   }
@@ -189,7 +189,7 @@ Status createHeadlessObjects(State& s, const HeadlessOptions& options) {
                        "vkGetInstanceProcAddr found no vkCreate/DestroyDebugUtilsMessengerEXT "
                        "although VK_EXT_debug_utils is enabled");
     }
-    if (VkResult r = create(s.instance, &mi, s.allocator, &s.messenger); r != VK_SUCCESS) {
+    if (VkResult r = create(s.instance, &mi, nullptr, &s.messenger); r != VK_SUCCESS) {
       s.messenger = VK_NULL_HANDLE;
       return vkFailure("vkCreateDebugUtilsMessengerEXT", "headless instance", r);
     }
@@ -205,7 +205,7 @@ Status createHeadlessObjects(State& s, const HeadlessOptions& options) {
   VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   di.queueCreateInfoCount = 1;
   di.pQueueCreateInfos = &qi;
-  if (VkResult r = vkCreateDevice(s.physicalDevice, &di, s.allocator, &s.device); r != VK_SUCCESS) {
+  if (VkResult r = vkCreateDevice(s.physicalDevice, &di, nullptr, &s.device); r != VK_SUCCESS) {
     s.device = VK_NULL_HANDLE;
     return vkFailure("vkCreateDevice", "headless device", r);
   }

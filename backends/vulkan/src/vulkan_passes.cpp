@@ -69,7 +69,7 @@ Result<VkDescriptorSet> State::allocateDescriptorSet(const PipelineRec& p) {
     descriptorPools.push_back(d);
   }
   DescriptorPoolRec& d = descriptorPools[descriptorPoolIndex];
-  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_allocatorATE_INFO};
+  VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   ai.descriptorPool = d.pool;
   ai.descriptorSetCount = 1;
   ai.pSetLayouts = &p.setLayout;

@@ -162,7 +162,7 @@ Result<TextureHandle> VulkanDevice::createTexture(const TextureDesc& desc) {
   auto type = detail::findMemoryType(s.memProps, req.memoryTypeBits, 0,
                                      VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, name);
   if (!type) return fail(type.error());
-  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_s.allocatorATE_INFO};
+  VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   ai.allocationSize = req.size;
   ai.memoryTypeIndex = *type;
   if (VkResult r = vkAllocateMemory(s.device, &ai, s.allocator, &t.memory); r != VK_SUCCESS) {

@@ -65,11 +65,17 @@
 //     and the device stays usable.
 // [x] Host memory: HeadlessOptions/HostContext::allocator (the host's
 //     VkAllocationCallbacks) is passed to every vkCreate*/vkAllocateMemory/
-//     vkFree*/vkDestroy* call postfx makes (headless: the instance and
-//     device too). An allocation it refuses surfaces as an error value naming
-//     VK_ERROR_OUT_OF_HOST_MEMORY; once every chain is destroyed and the
-//     device has submitted, only the device's own objects remain allocated,
-//     and none once the device is destroyed.
+//     vkFree*/vkDestroy* call postfx makes for its objects (fence, samplers, render passes, pipelines and their layouts, shader
+//     modules, descriptor pools, buffers, images, views, framebuffers, memory).
+//     The command pool (whose allocator also serves command recording, in
+//     vkCmd* calls that cannot return an error) and, in headless mode, the
+//     instance and device use the driver's own allocator: a device allocator that fails reaches the driver's internal
+//     allocations, whose failure not every driver survives (lavapipe 22
+//     dereferences a failed pipeline-layout allocation). What the driver
+//     allocates through the callbacks is up to it. An allocation they refuse
+//     surfaces as an error value naming VK_ERROR_OUT_OF_HOST_MEMORY; once
+//     every chain is destroyed and the device has submitted, only the
+//     device's own objects remain allocated, and none once it is destroyed.
 // [x] Bounded waits: every fence wait gives up after fenceTimeoutNs
 //     (kDefaultFenceTimeoutNs, 20 s, unless set) with a BackendError naming
 //     VK_TIMEOUT. The work may still be running: its objects stay alive and
