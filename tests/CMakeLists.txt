@@ -169,6 +169,28 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   # the other GPU binaries, cache off, see every compile's warnings.
   gtest_discover_tests(postfx_fault_tests TEST_PREFIX "fault." DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS "vulkan;glspirv;glglsl")
+  # Determinism (fresh vs disk cache, two threads, LP_NUM_THREADS 1/2/4) and
+  # the threading contract: its own binary, since the thread count of
+  # llvmpipe/lavapipe is fixed per process. The digest writers run once per
+  # thread count; the comparison runs after all three.
+  add_executable(postfx_determinism_tests gpu/determinism_test.cpp)
+  target_link_libraries(postfx_determinism_tests PRIVATE postfx_test_support GTest::gtest_main)
+  postfx_warnings(postfx_determinism_tests)
+  gtest_discover_tests(postfx_determinism_tests TEST_PREFIX "determinism." DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "vulkan;glspirv;glglsl" ENVIRONMENT "MESA_SHADER_CACHE_DISABLE=true")
+  set(_digests "${CMAKE_CURRENT_BINARY_DIR}/determinism")
+  foreach(threads 1 2 4)
+    add_test(NAME determinism.digests_lp${threads}
+      COMMAND postfx_determinism_tests --gtest_filter=Determinism.WriteDigests)
+    set_tests_properties(determinism.digests_lp${threads} PROPERTIES
+      ENVIRONMENT "LP_NUM_THREADS=${threads};POSTFX_DETERMINISM_DIR=${_digests};MESA_SHADER_CACHE_DISABLE=true"
+      FIXTURES_SETUP determinism_digests LABELS "vulkan;glspirv;glglsl")
+  endforeach()
+  add_test(NAME determinism.same_across_thread_counts
+    COMMAND postfx_determinism_tests --gtest_filter=Determinism.SameAcrossThreadCounts)
+  set_tests_properties(determinism.same_across_thread_counts PROPERTIES
+    ENVIRONMENT "POSTFX_DETERMINISM_DIR=${_digests}" FIXTURES_REQUIRED determinism_digests
+    LABELS "vulkan;glspirv;glglsl")
 endif()
 
 # --- The demo's hosts (DemoBackend), headless with validation -------------------
