@@ -28,7 +28,9 @@ int list(Registry& registry) {
     for (const ParamDesc& p : e.params) {
       std::cout << "    " << p.name << " : " << toString(p.type) << " = "
                 << toString(toValue(p, p.defaultValue));
-      if (p.type == ParamType::Enum) {
+      if (p.type == ParamType::File) {
+        std::cout << "  (a path; \"\": the built-in table)";
+      } else if (p.type == ParamType::Enum) {
         std::cout << "  {";
         for (size_t i = 0; i < p.choices.size(); ++i) std::cout << (i ? "|" : "") << p.choices[i];
         std::cout << "}";

@@ -32,6 +32,9 @@ add_library(postfx_core_base STATIC
   src/effects/effect_link.cpp
   src/effects/define_rules.cpp
   src/effects/generators.cpp
+  src/effects/color_lut.cpp
+  src/effects/cube_lut.cpp
+  src/effects/lut_strip.cpp
   src/effects/noise_maps.cpp
   src/effects/param_order.cpp
   src/effects/resource_description.cpp
@@ -64,7 +67,8 @@ target_include_directories(postfx_core_base
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_link_libraries(postfx_core_base
   PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json)
+          SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json
+          PkgConfig::STB)  # PNG strip LUTs (src/effects/lut_strip.cpp)
 # ENABLE_HLSL: Debian's glslang is built with HLSL; the header hides its HLSL options without it.
 set_source_files_properties(src/compiler/glslang_compile.cpp PROPERTIES COMPILE_DEFINITIONS ENABLE_HLSL)
 postfx_warnings(postfx_core_base)

@@ -16,6 +16,7 @@ std::string_view toString(ParamType type) {
     case ParamType::Bool: return "bool";
     case ParamType::Enum: return "enum";
     case ParamType::Float4x4: return "float4x4";
+    case ParamType::File: return "file";
   }
   return "?";
 }
@@ -100,6 +101,14 @@ Result<ParamComponents> checkParam(const ParamDesc& d, const ParamValue& v) {
       if (auto* b = std::get_if<bool>(&v)) c[0] = *b ? 1.0 : 0.0;
       else return wrongType(d, v);
       break;
+    case ParamType::File: {
+      auto* s = std::get_if<std::string>(&v);
+      if (!s) return wrongType(d, v);
+      if (s->size() > kMaxParamPathLength || s->find('\0') != std::string::npos)
+        return makeError(ErrorCode::OutOfRange, "parameter '" + d.name + "': a path of at most " +
+                                                    std::to_string(kMaxParamPathLength) + " bytes without NUL");
+      return ParamComponents{};
+    }
     case ParamType::Enum: {
       auto* s = std::get_if<std::string>(&v);
       if (!s) return wrongType(d, v);
@@ -137,6 +146,7 @@ ParamValue toValue(const ParamDesc& d, const ParamComponents& c) {
     case ParamType::Float4x4: return c;
     case ParamType::Int: return int64_t(c[0]);
     case ParamType::Bool: return c[0] != 0.0;
+    case ParamType::File: return d.defaultPath;
     case ParamType::Enum: {
       const size_t i = size_t(c[0]);
       return i < d.choices.size() ? d.choices[i] : std::string();
@@ -158,7 +168,8 @@ Result<ParamValue> parseParamText(const ParamDesc& d, std::string_view text) {
     return r.ec == std::errc() && r.ptr == s.data() + s.size() && !s.empty();
   };
   switch (d.type) {
-    case ParamType::Enum: return ParamValue(std::string(text));
+    case ParamType::Enum:
+    case ParamType::File: return ParamValue(std::string(text));
     case ParamType::Bool:
       if (text == "true" || text == "1") return ParamValue(true);
       if (text == "false" || text == "0") return ParamValue(false);

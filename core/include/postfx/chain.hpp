@@ -24,8 +24,8 @@
 //   is current). Chains sharing no device and no registry may run on
 //   different threads.
 // - insert() creates pipelines and lookup textures on the device, plan()
-//   creates nothing, apply() draws and submits. insert(), reloadChanged()
-//   and planning (plan(), or an apply() that replans: fused passes go
+//   creates nothing, apply() draws and submits. insert(), reloadChanged(),
+//   setParam() of a file parameter (it reads the file) and planning (plan(), or an apply() that replans: fused passes go
 //   through the registry's disk cache) may touch the file system; an apply()
 //   with an unchanged plan never does.
 // - apply() ends with Device::submit(). On a device with its own queue
@@ -140,6 +140,10 @@ class Chain {
   // Releases everything only this effect used (targets, pipelines, lookups).
   Status remove(EffectHandle effect);
 
+  // A `file` parameter (ParamType::File) reads its file here, before
+  // returning: a file that does not load (its error names the file, and the
+  // line and column of a .cube) leaves the effect as it was; one that loads
+  // is uploaded before the next frame, compiling nothing and keeping the plan.
   Status setParam(EffectHandle effect, std::string_view name, const ParamValue& value);
   Result<ParamValue> param(EffectHandle effect, std::string_view name) const;
   // The parameter declarations of an effect in the chain.
@@ -183,6 +187,7 @@ class Chain {
  private:
   Result<size_t> resolvePosition(const Position& where) const;
   EffectInstance* find(EffectHandle effect) const;
+  Status setPath(EffectInstance& instance, size_t param, const std::string& path);
   Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
                                                       const ParamOverrides& params);
   Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed

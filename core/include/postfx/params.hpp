@@ -13,7 +13,9 @@
 
 namespace postfx {
 
-enum class ParamType : uint8_t { Float, Float2, Float3, Float4, Int, Bool, Enum, Float4x4 };
+// File: a path (std::string) to a table a resource of the effect is read
+// from (the lut effect's .cube or PNG file); no cbuffer member, no range.
+enum class ParamType : uint8_t { Float, Float2, Float3, Float4, Int, Bool, Enum, Float4x4, File };
 std::string_view toString(ParamType type);
 int componentCount(ParamType type);  // 1 for scalars, bools and enums; 16 for float4x4
 
@@ -30,7 +32,9 @@ using ParamValue = std::variant<bool, int64_t, double, std::array<double, 2>, st
 std::string toString(const ParamValue& value);
 
 // Normalised storage of one parameter's value: components (Enum: the index;
-// Float4x4: m[row][col] at 4·row + col). Unused components are 0.
+// Float4x4: m[row][col] at 4·row + col). Unused components are 0. A File
+// parameter's path is not a number: the chain keeps it beside the components
+// (all 0).
 using ParamComponents = std::array<double, kMaxParamComponents>;
 
 // Every component set to `v`.
@@ -47,11 +51,16 @@ struct ParamDesc {
   ParamComponents min = broadcastComponents(-1e30);  // per component, inclusive
   ParamComponents max = broadcastComponents(1e30);
   std::vector<std::string> choices;  // Enum only; stored in the cbuffer as int index
+  std::string defaultPath;           // File only: the default path ("" : the built-in table)
   std::string description;
 };
 
 // Checks `value` against `desc`: WrongType or OutOfRange naming the parameter.
+// (A File parameter takes a string of at most kMaxParamPathLength bytes; its
+// components are all 0.)
 Result<ParamComponents> checkParam(const ParamDesc& desc, const ParamValue& value);
+inline constexpr size_t kMaxParamPathLength = 4096;
+// The value of `components` (a File parameter: its default path).
 ParamValue toValue(const ParamDesc& desc, const ParamComponents& components);
 // Parses text such as "0.3", "1,0.5,0", "true", "yiq" for `desc`; a float4x4
 // is 16 comma-separated numbers, row by row.

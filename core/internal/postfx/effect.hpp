@@ -31,9 +31,14 @@ inline constexpr const char* kEffectFileExtension = ".pfx";
 // tap weights and sub-texel offsets). The generator always writes floats; the
 // chain converts them to the format on upload. period / octaves / seed are
 // the noise generators' settings (generators.hpp), checked at load.
+// A file-backed resource (a generator with `load`, e.g. color_lut) names a
+// `file` parameter in `fileParam` and takes its size from the file it reads
+// (width/height here: those of the generator's default table, for the plan's
+// estimates); its format is RGBA32F.
 struct ResourceDesc {
   std::string name;
   std::string generator;
+  std::string fileParam;  // file-backed: the `file` parameter giving the path
   uint32_t width = 256;
   uint32_t height = 1;
   Format format = Format::RGBA16F;  // RGBA16F or RGBA32F only

@@ -5,11 +5,19 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "postfx/effect.hpp"
 
 namespace postfx {
+
+// A table read from a file, at the file's own size (RGBA floats, row 0 first).
+struct FileTexture {
+  uint32_t width = 0, height = 0;
+  std::vector<float> rgba;
+};
 
 struct Generator {
   const char* name;
@@ -28,6 +36,11 @@ struct Generator {
   // {"entries": resource} reads it. Null: not offered.
   uint32_t (*entries)(const EffectDescription& effect, const ResourceDesc& resource,
                       std::span<const ParamComponents> values) = nullptr;
+  // File-backed tables (the resource's "file" key names a `file` parameter):
+  // reads the parameter's path ("": the generator's default table) when the
+  // effect is inserted and whenever the parameter is set; `generate` is not
+  // called for them. Null: generated from parameters.
+  Result<FileTexture> (*load)(const std::string& path) = nullptr;
 };
 
 const Generator* findGenerator(std::string_view name);
@@ -97,6 +110,10 @@ void sphereEnvTexel(uint32_t x, uint32_t y, uint32_t width, uint32_t height, dou
 // sepia colour (display-encoded, clamped to [0,1]) of luma Y = k / (width-1)
 // with the effect's I and Q. Exposed for the CPU reference.
 void sepiaToneEntry(double y, double i, double q, double rgb[3]);
+
+// "color_lut" (the lut effect; file-backed): the .cube or PNG strip LUT the
+// path names, identityLut() for "", in the layout of lutTexture()
+// (color_lut.hpp), RGBA32F.
 
 // "cel_steps" (the cartoon effect; reads levels): the step function of cel
 // shading on display-encoded luma. Entry k of width covers Y' in

@@ -98,7 +98,7 @@ Chain::ReloadReport Chain::reloadChanged() {
     for (const ParamDesc& p : (**fresh)->desc.params) {
       for (size_t i = 0; i < oldParams.size(); ++i) {
         if (oldParams[i].name != p.name || oldParams[i].type != p.type) continue;
-        const ParamValue v = toValue(oldParams[i], slot->values[i]);
+        const ParamValue v = p.type == ParamType::File ? ParamValue(slot->paths[i]) : toValue(oldParams[i], slot->values[i]);
         if (checkParam(p, v).ok()) keep.emplace_back(p.name, v);
       }
     }
@@ -122,7 +122,7 @@ Result<std::unique_ptr<EffectInstance>> Chain::instantiate(std::shared_ptr<const
   auto inst = std::make_unique<EffectInstance>();
   inst->def = std::move(def);
   const EffectDescription& d = inst->def->desc;
-  for (const auto& p : d.params) inst->values.push_back(p.defaultValue);
+  for (const auto& p : d.params) inst->values.push_back(p.defaultValue), inst->paths.push_back(p.defaultPath);
   for (const auto& [name, value] : params) {
     auto it = std::find_if(d.params.begin(), d.params.end(), [&](const ParamDesc& p) { return p.name == name; });
     if (it == d.params.end())
@@ -130,6 +130,7 @@ Result<std::unique_ptr<EffectInstance>> Chain::instantiate(std::shared_ptr<const
     auto c = checkParam(*it, value);
     if (!c) return c.error();
     inst->values[size_t(it - d.params.begin())] = *c;
+    if (it->type == ParamType::File) inst->paths[size_t(it - d.params.begin())] = std::get<std::string>(value);
   }
   POSTFX_TRY(checkParamOrder(d, inst->values));
   // On failure the executor has released what it made: the chain is as it was.
@@ -157,6 +158,7 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
     if (params[i].name != name) continue;
     auto c = checkParam(params[i], value);
     if (!c) return c.error();
+    if (params[i].type == ParamType::File) return setPath(*inst, i, std::get<std::string>(value));
     const bool changed = inst->values[i] != *c;
     // Culling, skipping, sizes or the shader variant change: replan.
     std::vector<ParamComponents> before;  // only for a parameter shaping a counted table
@@ -178,12 +180,24 @@ Status Chain::setParam(EffectHandle effect, std::string_view name, const ParamVa
                    "effect '" + inst->def->desc.name + "' has no parameter '" + std::string(name) + "'");
 }
 
+// A file parameter: every resource reading it is reloaded from `path` (even
+// an unchanged path: setting it again re-reads the file). Uploads before the
+// next frame; nothing is compiled and the plan stays.
+Status Chain::setPath(EffectInstance& inst, size_t param, const std::string& path) {
+  const EffectDescription& d = inst.def->desc;
+  for (size_t r = 0; r < d.resources.size(); ++r)
+    if (d.resources[r].fileParam == d.params[param].name) POSTFX_TRY(executor_->loadFileResource(inst, r, path));
+  inst.paths[param] = path;
+  return okStatus();
+}
+
 Result<ParamValue> Chain::param(EffectHandle effect, std::string_view name) const {
   const EffectInstance* inst = find(effect);
   if (!inst) return notInChain(effect);
   const auto& params = inst->def->desc.params;
   for (size_t i = 0; i < params.size(); ++i)
-    if (params[i].name == name) return toValue(params[i], inst->values[i]);
+    if (params[i].name == name)
+      return params[i].type == ParamType::File ? ParamValue(inst->paths[i]) : toValue(params[i], inst->values[i]);
   return makeError(ErrorCode::UnknownParameter,
                    "effect '" + inst->def->desc.name + "' has no parameter '" + std::string(name) + "'");
 }

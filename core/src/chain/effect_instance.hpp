@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "plan/effect_state.hpp"
@@ -21,8 +22,9 @@ struct EffectObjects {
     TextureHandle texture;
     const Generator* generator = nullptr;
     Format format = Format::RGBA16F;
-    std::vector<float> texels;    // generator output, sized at insert
-    std::vector<uint8_t> upload;  // bytes in `format`, sized at insert
+    uint32_t width = 0, height = 0;  // the texture's size
+    std::vector<float> texels;    // generator output (file-backed: the file's table), sized at insert
+    std::vector<uint8_t> upload;  // bytes in `format`, sized at insert (file-backed: at each load)
     bool dirty = true;
   };
   std::vector<Resource> resources;  // indexed like the description's resources
@@ -41,6 +43,7 @@ struct EffectInstance {
   EffectHandle handle;
   std::shared_ptr<const EffectDefinition> def;
   std::vector<ParamComponents> values;  // indexed like def->desc.params
+  std::vector<std::string> paths;       // indexed like def->desc.params: each File parameter's path
   bool enabled = true;
   EffectObjects objects;
 

@@ -1,7 +1,6 @@
 // Effect file (.pfx) parsing: JSON → EffectDescription, every schema error
 // located at path:line:col. The format is documented in docs/effect-files.md.
 #include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -98,13 +97,13 @@ class Parser {
     static const std::pair<const char*, ParamType> types[] = {
         {"float", ParamType::Float}, {"float2", ParamType::Float2}, {"float3", ParamType::Float3},
         {"float4", ParamType::Float4}, {"int", ParamType::Int}, {"bool", ParamType::Bool},
-        {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}};
+        {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}, {"file", ParamType::File}};
     bool known = false;
     for (const auto& [n, t] : types)
       if (*typeName == n) { d.type = t; known = true; }
     if (!known)
       return error(pointer + "/type", "unknown parameter type '" + *typeName +
-                                          "' (float, float2, float3, float4, float4x4, int, bool, enum)");
+                                          "' (float, float2, float3, float4, float4x4, int, bool, enum, file)");
     auto descr = string(v, pointer, "description", false);
     if (!descr) return descr.error();
     d.description = *descr;
@@ -132,6 +131,11 @@ class Parser {
       return d;
     }
     if (v.contains("choices")) return error(pointer + "/choices", "only enum parameters have choices");
+    if (d.type == ParamType::File) {  // a path: no range
+      if (!def.is_string() || v.contains("min") || v.contains("max")) return error(pointer, "a file parameter's default is a path (\"\": the built-in table); it has no min/max");
+      d.defaultPath = def.get<std::string>();
+      return d;
+    }
     if (d.type == ParamType::Bool) {
       if (!def.is_boolean()) return error(pointer + "/default", "the default of a bool is true or false");
       d.defaultValue[0] = def.get<bool>() ? 1 : 0;
@@ -413,7 +417,7 @@ class Parser {
       for (const auto& [key, value] : res.items()) {
         const std::string rp = "/resources/" + key;
         if (!value.is_object()) return error(rp, "a resource must be an object");
-        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width", "height", "format", "period", "octaves", "seed"}));
+        POSTFX_TRY(onlyKeys(value, rp, {"generator", "file", "width", "height", "format", "period", "octaves", "seed"}));
         auto r = parseResource(key, value, rp, [this](const std::string& at, const std::string& message) { return error(at, message); });
         if (!r) return r.error();
         e.resources.push_back(std::move(*r));

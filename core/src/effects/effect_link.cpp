@@ -1,5 +1,6 @@
 // linkEffect: the binding-convention check between an effect's description and
 // its compiled shaders (see effect.hpp).
+#include <algorithm>
 #include <set>
 
 #include "postfx/effect.hpp"
@@ -18,6 +19,7 @@ bool compatible(ParamType p, UniformType u) {
     case ParamType::Int:
     case ParamType::Enum: return u == UniformType::Int || u == UniformType::Uint;
     case ParamType::Bool: return u == UniformType::Bool || u == UniformType::Int || u == UniformType::Uint;
+    case ParamType::File: return false;  // a path reaches the shader as a resource, never a uniform
   }
   return false;
 }
@@ -94,6 +96,13 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
   for (const auto& r : desc.resources) {
     const Generator* g = findGenerator(r.generator);
     if (!g) return makeError(ErrorCode::ParseError, "resource '" + r.name + "': unknown generator '" + r.generator + "'", {desc.path, 0, 0});
+    if (!r.fileParam.empty()) {  // a file-backed table reads the path of a `file` parameter
+      auto it = std::find_if(desc.params.begin(), desc.params.end(), [&](const ParamDesc& d) { return d.name == r.fileParam; });
+      if (it == desc.params.end() || it->type != ParamType::File)
+        return makeError(ErrorCode::ParseError, "resource '" + r.name + "': 'file' names '" + r.fileParam +
+                                                    "', which is not a file parameter of the effect", {desc.path, 0, 0});
+      paramUsed[size_t(it - desc.params.begin())] = true;
+    }
     for (const char* needed : g->params) {
       bool found = false;
       for (size_t i = 0; i < desc.params.size(); ++i)
@@ -104,6 +113,15 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
                          {desc.path, 0, 0});
     }
   }
+  // A path has no value a condition could compare.
+  auto isFile = [&](const std::string& name) {
+    return std::any_of(desc.params.begin(), desc.params.end(), [&](const ParamDesc& d) { return d.name == name && d.type == ParamType::File; });
+  };
+  for (const auto& c : desc.identityWhen)
+    if (isFile(c.param)) return makeError(ErrorCode::ParseError, "identity_when names the file parameter '" + c.param + "'", {desc.path, 0, 0});
+  for (const auto& pass : desc.passes)
+    for (const auto& c : pass.skipWhen)
+      if (isFile(c.param)) return makeError(ErrorCode::ParseError, "skip_when names the file parameter '" + c.param + "'", pass.where);
   for (size_t p = 0; p < desc.passes.size(); ++p) {
     std::vector<std::string> deps = shaders[p].dependencies;
     auto cp = linkPass(desc, p, std::move(shaders[p]), passDefines(desc, desc.passes[p], defaults), &paramUsed);

@@ -1,5 +1,7 @@
 #include "postfx/generators.hpp"
 
+#include "postfx/color_lut.hpp"
+
 #include <algorithm>
 #include <cstdlib>
 #include <cmath>
@@ -143,6 +145,16 @@ void texelMap(const EffectDescription&, const ResourceDesc& r, std::span<const P
     }
 }
 
+// color_lut: file-backed; `generate` is never called for it.
+void noTexels(const EffectDescription&, const ResourceDesc&, std::span<const ParamComponents>, std::span<float>) {}
+
+Result<FileTexture> loadLutTexture(const std::string& path) {
+  auto lut = loadColorLut(path);
+  if (!lut) return lut.error();
+  LutTexture t = lutTexture(*lut);
+  return FileTexture{t.width, t.height, std::move(t.rgba)};
+}
+
 const Generator kGenerators[] = {
     {"sepia_tone", kSepiaParams, sepiaLut},
     {"gaussian_taps", kGaussianParams, gaussianTaps, false, false, gaussianEntries},
@@ -151,6 +163,7 @@ const Generator kGenerators[] = {
     {"perturbation", {}, perturbationMap, true, true},
     {"fire_base", {}, texelMap<fireBaseTexel>, true, false},
     {"sphere_env", {}, texelMap<sphereEnvTexel>, true, false},
+    {"color_lut", {}, noTexels, true, false, nullptr, loadLutTexture},
 };
 
 }  // namespace

@@ -27,6 +27,25 @@ Result<std::string> resourceString(const json& value, const std::string& rp, con
   return value[key].get<std::string>();
 }
 
+// A file-backed resource: {"generator": g, "file": "<file parameter>"}; its
+// size comes from the file, its format is rgba32f (the table's header holds
+// sizes up to 65536, past fp16's range).
+Result<ResourceDesc> parseFileResource(ResourceDesc r, const Generator& gen, const json& value, const std::string& rp,
+                                       const LocatedError& error) {
+  auto file = resourceString(value, rp, "file", error);
+  if (!file) return file.error();
+  r.fileParam = *file;
+  for (const char* k : {"width", "height", "period", "octaves", "seed"})
+    if (value.contains(k))
+      return error(rp + "/" + k, "generator '" + r.generator + "' takes its size from the file: no '" + k + "'");
+  if (value.contains("format") && value["format"] != "rgba32f")
+    return error(rp + "/format", "generator '" + r.generator + "' makes rgba32f tables");
+  auto table = gen.load("");
+  if (!table) return table.error();
+  r.width = table->width, r.height = table->height, r.format = Format::RGBA32F;
+  return r;
+}
+
 }  // namespace
 
 Result<ResourceDesc> parseResource(const std::string& key, const json& value, const std::string& rp,
@@ -38,6 +57,8 @@ Result<ResourceDesc> parseResource(const std::string& key, const json& value, co
   r.generator = *g;
   const Generator* gen = findGenerator(r.generator);
   if (!gen) return error(rp + "/generator", "unknown generator '" + r.generator + "'");
+  if (gen->load) return parseFileResource(std::move(r), *gen, value, rp, error);
+  if (value.contains("file")) return error(rp + "/file", "generator '" + r.generator + "' reads no file");
   auto w = resourceInt(value, rp, "width", 2, kMaxResourceSide, r.width, error);
   if (!w) return w.error();
   r.width = *w;

@@ -38,6 +38,11 @@ class Executor {
   // failure releases what it made and returns the error.
   Status createObjects(EffectInstance& instance, Format intermediateFormat);
   void release(EffectObjects& objects);
+  // Reads file-backed resource `resource` from `path` (its generator's load)
+  // for upload before the next frame: the same texture when the size is
+  // unchanged, else a new one (no pipeline, no plan changes). On failure
+  // (the file's located error, or the device's) nothing changed.
+  Status loadFileResource(EffectInstance& instance, size_t resource, const std::string& path);
 
   Result<TextureDesc> describe(TextureHandle texture) const { return device_.describe(texture); }
 

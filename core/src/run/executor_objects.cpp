@@ -38,7 +38,7 @@ Status Executor::prepareResources(EffectInstance& inst) {
   for (size_t i = 0; i < inst.objects.resources.size(); ++i) {
     EffectObjects::Resource& r = inst.objects.resources[i];
     if (!r.dirty) continue;
-    r.generator->generate(d, d.resources[i], inst.values, r.texels);
+    if (!r.generator->load) r.generator->generate(d, d.resources[i], inst.values, r.texels);
     if (r.format == Format::RGBA32F) {
       std::memcpy(r.upload.data(), r.texels.data(), r.texels.size() * sizeof(float));
     } else {
@@ -50,6 +50,23 @@ Status Executor::prepareResources(EffectInstance& inst) {
     POSTFX_TRY(device_.upload(r.texture, r.upload));
     r.dirty = false;
   }
+  return okStatus();
+}
+
+Status Executor::loadFileResource(EffectInstance& inst, size_t i, const std::string& path) {
+  EffectObjects::Resource& r = inst.objects.resources[i];
+  auto table = r.generator->load(path);
+  if (!table) return table.error();
+  if (!r.texture || table->width != r.width || table->height != r.height) {
+    auto tex = device_.createTexture({table->width, table->height, r.format});
+    if (!tex) return tex.error();
+    if (r.texture) device_.destroyTexture(r.texture);
+    r.texture = *tex;
+    r.width = table->width, r.height = table->height;
+    r.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
+  }
+  r.texels = std::move(table->rgba);
+  r.dirty = true;
   return okStatus();
 }
 
@@ -94,16 +111,26 @@ Status Executor::createObjects(EffectInstance& inst, Format intermediateFormat) 
     release(objects);
     return e;
   };
-  for (const auto& r : d.resources) {
+  for (size_t i = 0; i < d.resources.size(); ++i) {
+    const ResourceDesc& r = d.resources[i];
     EffectObjects::Resource res;
     res.generator = findGenerator(r.generator);
     res.format = r.format;
-    res.texels.assign(size_t(r.width) * r.height * 4, 0.0f);
-    res.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
+    objects.resources.push_back(std::move(res));
+    if (!r.fileParam.empty()) {
+      const size_t param = size_t(std::find_if(d.params.begin(), d.params.end(),
+                                               [&](const ParamDesc& p) { return p.name == r.fileParam; }) -
+                                  d.params.begin());
+      if (auto s = loadFileResource(inst, i, inst.paths[param]); !s) return fail(s.error());
+      continue;
+    }
+    EffectObjects::Resource& made = objects.resources.back();
+    made.width = r.width, made.height = r.height;
+    made.texels.assign(size_t(r.width) * r.height * 4, 0.0f);
+    made.upload.assign(size_t(r.width) * r.height * bytesPerPixel(r.format), 0);
     auto tex = device_.createTexture({r.width, r.height, r.format});
     if (!tex) return fail(tex.error());
-    res.texture = *tex;
-    objects.resources.push_back(std::move(res));
+    made.texture = *tex;
   }
   if (auto s = prepareResources(inst); !s) return fail(s.error());
   objects.pipelines.assign(inst.def->passes.size(), {});
