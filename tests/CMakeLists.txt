@@ -132,6 +132,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/resample_cross_backend_test.cpp
     gpu/motion_cross_backend_test.cpp
     gpu/lens_effects_test.cpp
+    gpu/lut_test.cpp
+    reference/reference_lut.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_depth_of_field.cpp

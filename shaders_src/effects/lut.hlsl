@@ -38,26 +38,37 @@ float4 lut_pixel(float4 c) {
 #endif
   const float4 meta = table.Load(int3(0, 0, 0));
   const int n = int(meta.x);
-  const float3 u = e * LUT_AT(1, 0) + LUT_AT(2, 0);
+  precise const float3 u = e * LUT_AT(1, 0) + LUT_AT(2, 0);
   // Clamp to [0, 1]; NaN (every comparison false) goes to 0.
   const float3 t = float3(u.x > 0.0 ? min(u.x, 1.0) : 0.0, u.y > 0.0 ? min(u.y, 1.0) : 0.0,
                           u.z > 0.0 ? min(u.z, 1.0) : 0.0);
-  const float3 g = t * float(n - 1);
+  precise const float3 g = t * float(n - 1);
   const int3 i = min(int3(floor(g)), int3(n - 2, n - 2, n - 2));
-  const float3 f = g - float3(i);
+  precise const float3 f = g - float3(i);
   float3 graded;
+  // Interpolation written out as a + (b - a) f in `precise` temporaries:
+  // lerp() is lowered to different arithmetic by Mesa's GL and Vulkan
+  // drivers (measured: 1-ulp differences on half the RGBA32F pixels).
   if (meta.y < 2.0) {
     const int w = int(meta.z);
-    graded = float3(lerp(LUT_LINE(i.x, w).r, LUT_LINE(i.x + 1, w).r, f.x),
-                    lerp(LUT_LINE(i.y, w).g, LUT_LINE(i.y + 1, w).g, f.y),
-                    lerp(LUT_LINE(i.z, w).b, LUT_LINE(i.z + 1, w).b, f.z));
+    const float3 lo = float3(LUT_LINE(i.x, w).r, LUT_LINE(i.y, w).g, LUT_LINE(i.z, w).b);
+    const float3 hi = float3(LUT_LINE(i.x + 1, w).r, LUT_LINE(i.y + 1, w).g, LUT_LINE(i.z + 1, w).b);
+    precise const float3 curves = lo + (hi - lo) * f;
+    graded = curves;
   } else {
 #if INTERPOLATION == INTERPOLATION_trilinear
-    const float3 c00 = lerp(LUT_CUBE(i, n), LUT_CUBE(i + int3(1, 0, 0), n), f.x);
-    const float3 c10 = lerp(LUT_CUBE(i + int3(0, 1, 0), n), LUT_CUBE(i + int3(1, 1, 0), n), f.x);
-    const float3 c01 = lerp(LUT_CUBE(i + int3(0, 0, 1), n), LUT_CUBE(i + int3(1, 0, 1), n), f.x);
-    const float3 c11 = lerp(LUT_CUBE(i + int3(0, 1, 1), n), LUT_CUBE(i + int3(1, 1, 1), n), f.x);
-    graded = lerp(lerp(c00, c10, f.y), lerp(c01, c11, f.y), f.z);
+    const float3 c000 = LUT_CUBE(i, n), c100 = LUT_CUBE(i + int3(1, 0, 0), n);
+    const float3 c010 = LUT_CUBE(i + int3(0, 1, 0), n), c110 = LUT_CUBE(i + int3(1, 1, 0), n);
+    const float3 c001 = LUT_CUBE(i + int3(0, 0, 1), n), c101 = LUT_CUBE(i + int3(1, 0, 1), n);
+    const float3 c011 = LUT_CUBE(i + int3(0, 1, 1), n), c111 = LUT_CUBE(i + int3(1, 1, 1), n);
+    precise const float3 c00 = c000 + (c100 - c000) * f.x;
+    precise const float3 c10 = c010 + (c110 - c010) * f.x;
+    precise const float3 c01 = c001 + (c101 - c001) * f.x;
+    precise const float3 c11 = c011 + (c111 - c011) * f.x;
+    precise const float3 c0 = c00 + (c10 - c00) * f.y;
+    precise const float3 c1 = c01 + (c11 - c01) * f.y;
+    precise const float3 trilinear = c0 + (c1 - c0) * f.z;
+    graded = trilinear;
 #else
     int3 a1, a2;  // the tetrahedron's second and third vertices, as offsets from i
     float f1, f2, f3;
@@ -75,7 +86,8 @@ float4 lut_pixel(float4 c) {
     graded = sum;
 #endif
   }
-  const float3 mixed = amount < 1.0 ? lerp(e, graded, amount) : graded;
+  precise const float3 blend = e + (graded - e) * amount;
+  const float3 mixed = amount < 1.0 ? blend : graded;
 #if DOMAIN == DOMAIN_display
   return float4(pfx_srgb_to_linear(mixed), c.a);
 #else

@@ -46,6 +46,11 @@ std::vector<Row> toleranceRows() {
        "llvmpipe's sRGB decode is an approximation (up to 1.2e-3 off the exact curve near 0.7, always inside the "
        "code's bin — `DeviceTest.SrgbSurvivesACopyAndDecodesOnRead`); sepia's blue in linear light subtracts 0.22 "
        "and would amplify that into 3 codes in the darks, so the reference starts from what the shader read"},
+      {"lut, RGBA8_SRGB input", num(kRgba8Lsb) + " LSB from the exact input (exact sRGB curve) in the display domain; "
+       "from the hardware-decoded input for tables applied in linear light",
+       "in the display domain the shader re-encodes what it read, so the decode's approximation stays inside each "
+       "code's bin (measured 1 LSB); a linear-light table carries it into the dark output codes (measured 2 LSB from "
+       "the exact start, 1 from the hardware's)"},
       {"RGBA16F",
        num(kRgba16fUlps) + " fp16 ulps at the reference's magnitude (+" + num(kUlpsPerFp16Intermediate) +
            " per fp16 intermediate)",
