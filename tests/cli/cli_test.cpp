@@ -2,6 +2,7 @@
 // CPU reference as the oracle, one-line errors and non-zero exits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -91,6 +92,32 @@ TEST_F(CliTest, AppliesSepiaAndMonochromeOnBothBackendsWithinOneLsb) {
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_EQ(a->bytes, b->bytes) << name;
   }
+}
+
+// lut with a .cube given relative to the current directory: a table that
+// swaps red and blue (linear, so both interpolations are exact) gives the
+// input with red and blue swapped; a malformed table is one line with its
+// file and line, exit 1, and no output file.
+TEST_F(CliTest, AppliesALutFileNamedRelativeToTheCurrentDirectory) {
+  std::ofstream(dir_ / "swap.cube") << "TITLE \"swap red and blue\"\nLUT_3D_SIZE 2\n"
+                                    << "0 0 0\n0 0 1\n0 1 0\n0 1 1\n1 0 0\n1 0 1\n1 1 0\n1 1 1\n";
+  std::ofstream(dir_ / "bad.cube") << "LUT_3D_SIZE 2\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 1\n1 0 1\n0 1 1\n";
+  PixelsD swapped = decode(source_);
+  for (size_t i = 0; i < swapped.rgba.size(); i += 4) std::swap(swapped.rgba[i], swapped.rgba[i + 2]);
+  const std::string cd = "cd '" + dir_.string() + "' && ";
+  for (const std::string backend : {"vulkan", "gl"})
+    for (const std::string mode : {"trilinear", "tetrahedral"}) {
+      const std::string out = "lut_" + backend + "_" + mode + ".png";
+      CliRun r = run("apply --backend " + backend + " --effect lut:file=swap.cube:interpolation=" + mode + " in.png " + out, cd);
+      ASSERT_EQ(r.exitCode, 0) << r.output;
+      expectMatches((dir_ / out).string(), swapped);
+    }
+  CliRun r = run("apply --effect lut:file=bad.cube in.png bad_out.png", cd);
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("bad.cube:8: error[ParseError]: 7 entries, LUT_3D_SIZE 2 needs 8"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad_out.png"));
+  std::cout << "  malformed table: " << r.output;
 }
 
 // Both orders of sepia and monochrome, each against the reference of that
