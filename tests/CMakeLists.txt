@@ -26,6 +26,7 @@ add_executable(postfx_unit_tests
   unit/naive_plan_test.cpp
   unit/variant_test.cpp
   unit/cube_lut_test.cpp
+  unit/file_param_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
