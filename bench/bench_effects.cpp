@@ -59,6 +59,7 @@ std::vector<Case> effectCases() {
   cases.push_back(single("variant", {"sepia", {{"method", std::string("lut")}}}));
   cases.push_back(single("variant", {"sepia", {{"domain", std::string("linear")}}}));
   cases.push_back(single("variant", {"sobel", {{"norm", std::string("l1")}}}));
+  cases.push_back(single("variant", {"lut", {{"interpolation", std::string("tetrahedral")}}}));
   cases.push_back(single("variant", {"sobel", {{"output", std::string("gradient")}}}));
   cases.push_back(single("variant", {"canny", {{"check_every", int64_t(1)}}}));
   cases.push_back(single("variant", {"cartoon", {{"edges", std::string("depth_normal")}}}));

@@ -49,6 +49,10 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   if (e == "chromatic_aberration" && p == "main") return 1 + 4 + 4;          // centre + red and blue, bilinear by hand
   if (e == "lens_distortion" && p == "main") return 4;                       // one bilinear lookup by hand
   if (e == "cas" && p == "main") return 5;                                   // centre + 4 neighbours
+  // lut: colour + the table's 3-texel header + the cell's entries (a 3D
+  // table, as the benchmark's default identity table is: 8 trilinear, 4
+  // tetrahedral; a 1D table would read 6).
+  if (e == "lut" && p == "main") return 1 + 3 + (str("interpolation") == "tetrahedral" ? 4 : 8);
   if (e == "deband" && p == "main") return 1 + 16 * uint32_t(num("iterations"));  // 4 bilinear-by-hand per iteration
   if (e == "edges_color_difference" && p == "main") return 5;                // centre + 4 neighbours
   if (e == "sobel" && p == "main") return 8;                                 // 3×3 without the centre
