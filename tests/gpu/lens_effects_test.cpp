@@ -30,6 +30,7 @@
 // so nothing excuses a difference. The differing pixels are printed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -436,17 +437,18 @@ TEST_P(LensEffectVsReference, DebandSmoothsBandsAndKeepsEdges) {
             << "; edge kept\n";
 }
 
-// What `postfx list` shows: the six are built in, in the catalogue's order
-// after the others, with their parameters (registered per backend only
+// What `postfx list` shows: the six are built in, consecutive in the
+// catalogue's order, with their parameters (registered per backend only
 // because ctest runs this binary's tests by backend name; it uses no device).
 TEST_P(LensEffectVsReference, CatalogueListsThemWithTheirParameters) {
   const Registry registry = Registry::withBuiltins();
   const auto list = registry.available();
   const std::vector<std::pair<std::string, size_t>> expected = {
       {"vignette", 5}, {"chromatic_aberration", 1}, {"film_grain", 4}, {"cas", 1}, {"deband", 5}, {"lens_distortion", 3}};
-  ASSERT_GE(list.size(), expected.size());
+  const auto first = std::find_if(list.begin(), list.end(), [](const EffectSummary& e) { return e.name == "vignette"; });
+  ASSERT_GE(size_t(list.end() - first), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {
-    const auto& entry = list[list.size() - expected.size() + i];
+    const auto& entry = first[std::ptrdiff_t(i)];
     EXPECT_EQ(entry.name, expected[i].first);
     EXPECT_EQ(entry.params.size(), expected[i].second) << entry.name;
   }

@@ -23,6 +23,7 @@
 // value is Load()ed and interpolated in the shader, lerp written out).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -352,6 +353,18 @@ TEST_P(LutVsReference, ChangingTheTableUploadsOnly) {
               << ", pipelines " << counting.pipelineCreations - pipelines << "\n";
     previous = next;
   }
+}
+
+// `postfx list` shows it, built in, with its four parameters (registered per
+// backend only because ctest runs this binary's tests by backend name).
+TEST_P(LutVsReference, CatalogueListsItWithItsParameters) {
+  const auto list = Registry::withBuiltins().available();
+  const auto it = std::find_if(list.begin(), list.end(), [](const EffectSummary& e) { return e.name == "lut"; });
+  ASSERT_NE(it, list.end());
+  EXPECT_EQ(it->origin, "built-in");
+  ASSERT_EQ(it->params.size(), 4u);
+  EXPECT_EQ(it->params[0].name, "file");
+  EXPECT_EQ(it->params[0].type, ParamType::File);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, LutVsReference, ::testing::ValuesIn(backendNames()), backendParamName);

@@ -73,13 +73,14 @@ class ExecutionUncounted final : public Device {
   Device& inner_;
 };
 
-// The chain every case runs: four effects with fusion, culling and pooled
-// targets, then canny (a repeated pass whose change detector reads a 1×1
+// The chain every case runs: five effects with fusion (lut with its
+// file-backed table among the fused ones), culling and pooled targets, then
+// canny (a repeated pass whose change detector reads a 1×1
 // count back every 8 runs).
 size_t allocationsDuring(Device& real, Registry& registry) {
   ExecutionUncounted device(real);
   Chain chain(device, registry);
-  for (const char* name : {"sepia", "monochrome", "gaussian_blur"}) EXPECT_TRUE(chain.insert(name).ok()) << name;
+  for (const char* name : {"sepia", "monochrome", "lut", "gaussian_blur"}) EXPECT_TRUE(chain.insert(name).ok()) << name;
   EXPECT_TRUE(chain.insert(std::string(POSTFX_TEST_EFFECTS_DIR) + "/half_box.pfx").ok());
   EXPECT_TRUE(chain.insert("canny").ok());
   const Image in = encode(support::photoLike(64, 48), Format::RGBA8_UNORM);
