@@ -70,7 +70,7 @@ file(GLOB_RECURSE core_files ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOUR
      ${PROJECT_SOURCE_DIR}/core/internal/*.hpp)
 add_test(NAME core_isolation
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/internal;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross"
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/internal;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross;${STB_INCLUDE_DIRS}"
     "-DFILES=${core_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
 set_tests_properties(core_isolation PROPERTIES LABELS "unit")
 # The host API stands alone: every public header preprocesses with only

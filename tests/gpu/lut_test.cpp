@@ -364,7 +364,7 @@ TEST_P(LutVsReference, CatalogueListsItWithItsParameters) {
   EXPECT_EQ(it->origin, "built-in");
   ASSERT_EQ(it->params.size(), 4u);
   EXPECT_EQ(it->params[0].name, "file");
-  EXPECT_EQ(it->params[0].type, ParamType::File);
+  EXPECT_EQ(it->params[0].type, postfx::ParamType::File);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, LutVsReference, ::testing::ValuesIn(backendNames()), backendParamName);
