@@ -29,6 +29,8 @@ add_executable(postfx_unit_tests
   unit/fault_injection_test.cpp
   support/faulty_device.cpp
   support/fault_sequence.cpp
+  unit/cube_lut_test.cpp
+  unit/file_param_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -72,7 +74,7 @@ file(GLOB_RECURSE core_files ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOUR
      ${PROJECT_SOURCE_DIR}/core/internal/*.hpp)
 add_test(NAME core_isolation
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
-    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/internal;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross"
+    "-DINCLUDES=${PROJECT_SOURCE_DIR}/core/include;${PROJECT_SOURCE_DIR}/core/internal;${PROJECT_SOURCE_DIR}/core/src;/usr/include/spirv_cross;${STB_INCLUDE_DIRS}"
     "-DFILES=${core_files}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
 set_tests_properties(core_isolation PROPERTIES LABELS "unit")
 # The host API stands alone: every public header preprocesses with only
@@ -135,6 +137,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/resample_cross_backend_test.cpp
     gpu/motion_cross_backend_test.cpp
     gpu/lens_effects_test.cpp
+    gpu/lut_test.cpp
+    reference/reference_lut.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_depth_of_field.cpp

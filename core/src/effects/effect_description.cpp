@@ -304,7 +304,7 @@ class Parser {
       for (const auto& [key, value] : res.items()) {
         const std::string rp = "/resources/" + key;
         if (!value.is_object()) return error(rp, "a resource must be an object");
-        POSTFX_TRY(onlyKeys(value, rp, {"generator", "width", "height", "format", "period", "octaves", "seed"}));
+        POSTFX_TRY(onlyKeys(value, rp, {"generator", "file", "width", "height", "format", "period", "octaves", "seed"}));
         auto r = parseResource(key, value, rp, [this](const std::string& at, const std::string& message) { return error(at, message); });
         if (!r) return r.error();
         e.resources.push_back(std::move(*r));

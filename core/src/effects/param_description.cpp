@@ -85,13 +85,13 @@ Result<ParamDesc> parseParam(const std::string& name, const json& v, const std::
   static const std::pair<const char*, ParamType> types[] = {
       {"float", ParamType::Float}, {"float2", ParamType::Float2}, {"float3", ParamType::Float3},
       {"float4", ParamType::Float4}, {"int", ParamType::Int}, {"bool", ParamType::Bool},
-      {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}};
+      {"enum", ParamType::Enum}, {"float4x4", ParamType::Float4x4}, {"file", ParamType::File}};
   bool known = false;
   for (const auto& [n, t] : types)
     if (*typeName == n) { d.type = t; known = true; }
   if (!known)
     return error(pointer + "/type", "unknown parameter type '" + *typeName +
-                                        "' (float, float2, float3, float4, float4x4, int, bool, enum)");
+                                        "' (float, float2, float3, float4, float4x4, int, bool, enum, file)");
   auto descr = optionalString(v, pointer, "description", false, error);
   if (!descr) return descr.error();
   d.description = *descr;
@@ -119,6 +119,12 @@ Result<ParamDesc> parseParam(const std::string& name, const json& v, const std::
     return d;
   }
   if (v.contains("choices")) return error(pointer + "/choices", "only enum parameters have choices");
+  if (d.type == ParamType::File) {  // a path: no range
+    if (!def.is_string() || v.contains("min") || v.contains("max"))
+      return error(pointer, "a file parameter's default is a path (\"\": the built-in table); it has no min/max");
+    d.defaultPath = def.get<std::string>();
+    return d;
+  }
   if (d.type == ParamType::Bool) {
     if (!def.is_boolean()) return error(pointer + "/default", "the default of a bool is true or false");
     d.defaultValue[0] = def.get<bool>() ? 1 : 0;
