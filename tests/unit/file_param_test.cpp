@@ -40,7 +40,10 @@ TEST(FileParam, SchemaOfFileParametersAndFileBackedResources) {
   EXPECT_EQ(ok->resources[0].format, Format::RGBA32F);
   EXPECT_EQ(ok->resources[0].width, 4u);  // the identity table's texture, for the plan's estimates
   expectRefused(effectWith(R"({ "type": "file", "default": 3 })", R"({ "generator": "color_lut", "file": "file" })"),
-                1, "default is a path");
+                1, "default is \"\"");
+  // An effect file may not name a file for postfx to read (docs/security.md).
+  expectRefused(effectWith(R"({ "type": "file", "default": "/etc/passwd" })", R"({ "generator": "color_lut", "file": "file" })"),
+                1, "the host or user sets a path");
   expectRefused(effectWith(R"({ "type": "file", "default": "", "max": 1 })", R"({ "generator": "color_lut", "file": "file" })"),
                 1, "no min/max");
   expectRefused(effectWith(R"({ "type": "file", "default": "" })", R"({ "generator": "color_lut" })"), 2,

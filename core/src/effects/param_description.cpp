@@ -120,9 +120,12 @@ Result<ParamDesc> parseParam(const std::string& name, const json& v, const std::
   }
   if (v.contains("choices")) return error(pointer + "/choices", "only enum parameters have choices");
   if (d.type == ParamType::File) {  // a path: no range
-    if (!def.is_string() || v.contains("min") || v.contains("max"))
-      return error(pointer, "a file parameter's default is a path (\"\": the built-in table); it has no min/max");
-    d.defaultPath = def.get<std::string>();
+    // The default is "" (the built-in table): an effect file names no file
+    // for postfx to read; the host or the user sets one (docs/security.md).
+    if (!def.is_string() || !def.get<std::string>().empty() || v.contains("min") || v.contains("max"))
+      return error(pointer, "a file parameter's default is \"\" (the built-in table; the host or user sets a path); "
+                            "it has no min/max");
+    d.defaultPath.clear();
     return d;
   }
   if (d.type == ParamType::Bool) {
