@@ -22,6 +22,7 @@ add_executable(postfx_unit_tests
   unit/chain_null_device_test.cpp
   unit/hostile_effect_files_test.cpp
   unit/path_confinement_test.cpp
+  unit/bad_effect_inputs_test.cpp
   unit/tolerance_table_test.cpp
   unit/plan_test.cpp
   unit/naive_plan_test.cpp
