@@ -131,11 +131,13 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     gpu/resample_cross_backend_test.cpp
     gpu/motion_cross_backend_test.cpp
     gpu/lens_effects_test.cpp
+    gpu/fxaa_test.cpp
     reference/reference_edges.cpp
     reference/reference_canny.cpp
     reference/reference_depth_of_field.cpp
     reference/reference_cartoon.cpp
     reference/reference_perturbation.cpp
+    reference/reference_fxaa.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE

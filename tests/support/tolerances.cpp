@@ -108,6 +108,15 @@ std::vector<Row> toleranceRows() {
            " of its threshold, at most " + percent(kDebandSkippedShare) + " of them",
        "fp32 sample positions up to ~520 texels times neighbour steps up to the HDR highlight 6; deband's hard "
        "threshold decides in fp32"},
+      {"fxaa",
+       "the format's bound + " + num(kFxaaSlack) +
+           " absolute in float formats, against one of the reference's outcomes: its own, or one with its hard "
+           "decisions within " + num(kFxaaDecisionMargin) +
+           " of flipping flipped; on aliased shapes the RMS distance from a 16×16-supersampled rendering must drop "
+           "below " + num(kFxaaAliasingRatio) + " of the aliased one's",
+       "the blend offset is continuous in fp32 lumas (~1e-6 texel off, times steps up to the HDR highlight 6); the "
+       "early exit, orientation, pair and end-of-edge tests decide in fp32, and some tie exactly in real arithmetic "
+       "(a two-colour edge at a 1.5-texel step: \\|end\\| = gradient/4), where rounding decides"},
       {"canny (binary output)",
        "every pixel equal, except where a decision is within " + num(kCannyMargin) + " (" +
            num(kCannyLinearMargin) +

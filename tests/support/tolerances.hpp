@@ -104,6 +104,19 @@ inline constexpr double kLensDistortionSlack = 2e-3;
 inline constexpr double kDebandMargin = 1e-4;
 inline constexpr double kDebandSkippedShare = 0.01;
 
+// --- fxaa ------------------------------------------------------------------------
+// Absolute slack on float targets: the blend offset is a continuous function
+// of fp32 lumas (~1e-6 texel off) times neighbour steps up to 6 (HDR).
+inline constexpr double kFxaaSlack = 1e-4;
+// Where the reference takes a hard decision (early exit, orientation, pair,
+// end test, sign) within this of going the other way, both outcomes are
+// legitimate (fp32 lumas are ~1e-6 off the double ones; some decisions tie
+// exactly in real arithmetic): the GPU must match one of them.
+inline constexpr double kFxaaDecisionMargin = 1e-5;
+// The property: RMS distance of aliased shapes from their supersampled
+// rendering after FXAA below this share of the distance before.
+inline constexpr double kFxaaAliasingRatio = 0.75;
+
 // --- Binary and excused-pixel outputs -----------------------------------------
 inline constexpr double kCannyMargin = 1e-4;
 inline constexpr double kCannyLinearMargin = 1e-2;
