@@ -65,6 +65,7 @@ std::vector<Case> effectCases() {
   for (const char* downsample : {"1", "4"})
     cases.push_back(single("variant", {"depth_of_field", {{"downsample", std::string(downsample)}}}));
   cases.push_back(single("variant", {"motion_blur_velocity", {{"samples", int64_t(16)}}}));
+  for (const char* preset : {"10", "39"}) cases.push_back(single("variant", {"fxaa", {{"preset", std::string(preset)}}}));
   for (const char* curve : {"reinhard", "reinhard_white", "aces", "clamp"})
     cases.push_back(single("variant", {"tonemap", {{"curve", std::string(curve)}}}, Input::Hdr));
   for (const char* levels : {"3", "6"})

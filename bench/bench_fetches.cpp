@@ -49,6 +49,11 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   if (e == "chromatic_aberration" && p == "main") return 1 + 4 + 4;          // centre + red and blue, bilinear by hand
   if (e == "lens_distortion" && p == "main") return 4;                       // one bilinear lookup by hand
   if (e == "cas" && p == "main") return 5;                                   // centre + 4 neighbours
+  if (e == "fxaa" && p == "main") {  // 3×3, both ways to the last looked-at step (4 Loads each), the blend
+    const std::string preset = str("preset");
+    const uint32_t steps = preset == "10" || preset == "20" ? 3 : preset == "12" ? 5 : preset == "15" ? 8 : 12;
+    return 9 + 2 * 4 * (steps - 1) + 4;
+  }
   if (e == "deband" && p == "main") return 1 + 16 * uint32_t(num("iterations"));  // 4 bilinear-by-hand per iteration
   if (e == "edges_color_difference" && p == "main") return 5;                // centre + 4 neighbours
   if (e == "sobel" && p == "main") return 8;                                 // 3×3 without the centre

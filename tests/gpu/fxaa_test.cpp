@@ -368,6 +368,7 @@ TEST(FxaaCrossBackend, GlMatchesVulkan) {
     TestBackend& other = sharedBackend(gl);
     DebugMessageGuard glGuard(other);
     for (const FxaaCase& c : fxaaCases()) {
+      if (c.id.rfind("subpix_", 0) == 0) continue;  // a uniform of the default variant: preset_12 covers its code
       ReusedChain onVulkan(vk.device(), {{"fxaa", overridesOf(c.params)}}), onGl(other.device(), {{"fxaa", overridesOf(c.params)}});
       for (Format format : kFormats) {
         size_t differing = 0;
