@@ -13,6 +13,7 @@
 // GetDimensions. Block loops (resample's down, auto_exposure's log_luma and
 // reduce) count their nominal block, ceil(in/out) per axis.
 #include <cmath>
+#include <vector>
 
 #include "bench_floor.hpp"
 
@@ -36,6 +37,22 @@ uint32_t blurTaps(double sigma, const std::string& quality, const std::string& s
   return 1 + 2 * perSide;
 }
 
+// fxaa.hlsl: the 3×3, the blend's bilinear (4), and per search side the
+// positions looked at (every reach but the last): 2 Loads where the reach in
+// half texels is even (a texel pair across the edge), 4 where it is odd.
+uint32_t fxaaFetches(const std::string& preset) {
+  const std::vector<int> halfSteps = preset == "10"   ? std::vector<int>{3, 6, 24}
+                                     : preset == "12" ? std::vector<int>{2, 3, 4, 8, 24}
+                                     : preset == "15" ? std::vector<int>{2, 3, 4, 4, 4, 4, 8, 24}
+                                     : preset == "20" ? std::vector<int>{3, 4, 16}
+                                     : preset == "29" ? std::vector<int>{2, 3, 4, 4, 4, 4, 4, 4, 4, 4, 8, 16}
+                                                      : std::vector<int>{2, 2, 2, 2, 2, 3, 4, 4, 4, 4, 8, 16};
+  uint32_t fetches = 9 + 4;
+  int reach = 0;
+  for (size_t k = 0; k + 1 < halfSteps.size(); ++k) reach += halfSteps[k], fetches += 2 * (reach % 2 ? 4 : 2);
+  return fetches;
+}
+
 }  // namespace
 
 std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::string& pass, const ParamLookup& param,
@@ -49,11 +66,7 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   if (e == "chromatic_aberration" && p == "main") return 1 + 4 + 4;          // centre + red and blue, bilinear by hand
   if (e == "lens_distortion" && p == "main") return 4;                       // one bilinear lookup by hand
   if (e == "cas" && p == "main") return 5;                                   // centre + 4 neighbours
-  if (e == "fxaa" && p == "main") {  // 3×3, both ways to the last looked-at step (4 Loads each), the blend
-    const std::string preset = str("preset");
-    const uint32_t steps = preset == "10" || preset == "20" ? 3 : preset == "12" ? 5 : preset == "15" ? 8 : 12;
-    return 9 + 2 * 4 * (steps - 1) + 4;
-  }
+  if (e == "fxaa" && p == "main") return fxaaFetches(str("preset"));
   if (e == "deband" && p == "main") return 1 + 16 * uint32_t(num("iterations"));  // 4 bilinear-by-hand per iteration
   if (e == "edges_color_difference" && p == "main") return 5;                // centre + 4 neighbours
   if (e == "sobel" && p == "main") return 8;                                 // 3×3 without the centre

@@ -18,17 +18,19 @@
 //     average; a side is done once |d| ≥ gradient / 4. Every position but the
 //     last is looked at; the last step is taken blind (the edge is guessed to
 //     go on).
-//  5. The nearer end (dstN < dstP, else P) decides: if its d has the sign
-//     opposite to M − average, the edge offset is 0.5 − nearer / (dstN + dstP),
+//  5. The nearer end (distN < distP, else P) decides: if its d has the sign
+//     opposite to M − average, the edge offset is 0.5 − nearer / (distN + distP),
 //     else 0.
 //  6. Subpixel: c = saturate(|(2(N + S + W + E) + NW + NE + SW + SE) / 12 − M| /
 //     range), f = (3 − 2c) c², offset_subpix = f² · subpix.
 //  7. out.rgb = bilinear colour at the pixel centre + max(edge, subpix offset) ·
 //     s across the edge; out.a = the pixel's alpha as read.
-// Bilinear = four Loads with fp32 weights, positions clamped to the texel
-// centres (clamp to edge), as pfx_sample_clamped: the search positions are
-// exact in fp32 (multiples of 0.5), so GL and Vulkan read the same values and
-// the double reference (tests/reference/reference_fxaa.*) reproduces them.
+// Bilinear by hand, clamped to the edge: the blend is pfx_sample_clamped (four
+// Loads, fp32 weights); a search position is a constant number of half texels
+// along the boundary between two texel rows (or columns), so its bilinear luma
+// is the mean of 2 or 4 Loaded lumas (fxaa_boundary_luma). GL and Vulkan read
+// the same values and the double reference (tests/reference/reference_fxaa.*)
+// reproduces them.
 #include "postfx/color.hlsli"
 #include "postfx/lens.hlsli"
 

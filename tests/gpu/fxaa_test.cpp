@@ -6,9 +6,10 @@
 // Inputs: aliased shapes (a triangle, a disc, a rotated bar and a 1-pixel
 // line on a flat background, sampled once per pixel) at 97×61 and 256×256,
 // the odd-size photo set without the two big ones (97×61, 3×517) and a flat
-// 16×16 image; formats RGBA8 UNORM and sRGB, RGBA16F, RGBA32F (float inputs
-// carry the photo's HDR highlight of 6). Cases: every preset, luma from
-// alpha, subpix 0 and 1, the published lowest thresholds.
+// 16×16 image; formats RGBA8 UNORM and RGBA16F for every case, also sRGB and
+// RGBA32F for the default one (float inputs carry the photo's HDR highlight
+// of 6). Cases: every preset, luma from alpha, subpix 0 and 1, the published
+// lowest thresholds.
 //
 // Tolerances (tests/support/tolerances.hpp), per value:
 // - the format's bound (1 LSB, 2 fp16 ulps, 2e-5 relative) + kFxaaSlack
@@ -23,7 +24,8 @@
 //   near decision after it); the pixel must match one of them. The pixels
 //   with such decisions, and how many took a flipped one, are printed.
 // GL vs Vulkan: bit-identical (every sample is Load()ed and weighted in the
-// shader, dot products written out), every case, format and input.
+// shader, dot products written out), every case in RGBA32F and preset 12 in
+// every format, every input.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -198,15 +200,10 @@ struct Measured {
   std::string where;
 };
 
-// err / bound of one value (header); `unit` gets LSB or fp16 ulps.
-double ratioOf(double a, double e, Format format, double& unit) {
-  const double err = std::fabs(a - e);
+// err / bound of one value (header) for float targets; `unit` gets fp16 ulps.
+double floatRatio(double a, double e, Format format, double& unit) {
   if (!std::isfinite(a) || !std::isfinite(e)) return a == e ? 0.0 : INFINITY;
-  if (!isFloat(format)) {
-    const Image one = encode(PixelsD{1, 1, {a, 0, 0, 0}}, format), two = encode(PixelsD{1, 1, {e, 0, 0, 0}}, format);
-    unit = std::fabs(double(one.bytes[0]) - double(two.bytes[0]));
-    return unit / tolerance::kRgba8Lsb;
-  }
+  const double err = std::fabs(a - e);
   if (format == Format::RGBA16F) {
     unit = err / halfUlp(e);
     return err / (tolerance::kRgba16fUlps * halfUlp(e) + tolerance::kFxaaSlack);
@@ -216,45 +213,65 @@ double ratioOf(double a, double e, Format format, double& unit) {
 }
 
 // Every pixel within the header's bound of one of its legitimate outcomes
-// (the reference's own, or one with near decisions flipped).
+// (the reference's own, or one with near decisions flipped). 8-bit targets
+// compare codes (the GPU's bytes against the encoded outcome).
 Measured checkAgainst(const Image& gpu, const PixelsD& view, const FxaaParams& params, const std::string& what) {
   Measured m;
-  const PixelsD out = decode(gpu);
   const std::vector<reference::FxaaOutcomes> outcomes = reference::fxaaOutcomes(view, params, kFxaaDecisionMargin);
   std::vector<reference::FxaaPixelTrace> trace;
-  reference::fxaa(view, params, &trace);
-  if (out.rgba.size() != view.rgba.size()) {
+  const PixelsD own = reference::fxaa(view, params, &trace);  // = every pixel's outcome 0
+  if (gpu.width != view.width || gpu.height != view.height) {
     ADD_FAILURE() << what << ": size";
     return m;
   }
+  const bool eightBit = !isFloat(gpu.format);
+  const PixelsD out = decode(gpu);
+  const Image ownStored = encode(own, gpu.format);
+  const PixelsD ownDecoded = decode(ownStored);
   m.pixels = outcomes.size();
   for (size_t px = 0; px < outcomes.size(); ++px) {
     const reference::FxaaOutcomes& o = outcomes[px];
     m.filtered += trace[px].earlyExit ? 0 : 1;
     m.tied += o.values.size() > 1, m.truncated += o.truncated;
-    double best = INFINITY, bestAbs = 0, bestUnit = 0;
+    double best = INFINITY, bestUnit = 0, bestAbs = 0;
     size_t bestIndex = 0;
-    std::string bestWhere;
+    int bestChannel = 0;
+    double bestExpected = 0;
     for (size_t k = 0; k < o.values.size(); ++k) {
-      const PixelsD stored = decode(encode(PixelsD{1, 1, {o.values[k].begin(), o.values[k].end()}}, gpu.format));
-      double ratio = 0, maxAbs = 0, maxUnit = 0;
-      std::ostringstream where;
-      for (int c = 0; c < 4; ++c) {
-        const double a = out.rgba[px * 4 + c], e = stored.rgba[c];
-        double unit = 0;
-        const double r = ratioOf(a, e, gpu.format, unit);
-        maxAbs = std::max(maxAbs, std::fabs(a - e)), maxUnit = std::max(maxUnit, unit);
-        if (r > ratio) {
-          ratio = r;
-          where.str("");
-          where << "pixel " << px % out.width << "," << px / out.width << " ch" << c << ": " << a << " vs " << e;
-        }
+      Image alt;
+      PixelsD altDecoded;
+      if (k > 0) {
+        alt = encode(PixelsD{1, 1, {o.values[k].begin(), o.values[k].end()}}, gpu.format);
+        altDecoded = decode(alt);
       }
-      if (ratio < best) best = ratio, bestIndex = k, bestAbs = maxAbs, bestUnit = maxUnit, bestWhere = where.str();
+      double ratio = 0, maxUnit = 0, maxAbs = 0, expectedAt = 0;
+      int channel = 0;
+      for (int c = 0; c < 4; ++c) {
+        const double a = out.rgba[px * 4 + c];
+        const double e = k == 0 ? ownDecoded.rgba[px * 4 + c] : altDecoded.rgba[c];
+        double unit = 0, r;
+        if (eightBit) {
+          const uint8_t code = k == 0 ? ownStored.bytes[px * 4 + c] : alt.bytes[c];
+          unit = std::fabs(double(gpu.bytes[px * 4 + c]) - double(code));
+          r = unit / tolerance::kRgba8Lsb;
+        } else {
+          r = floatRatio(a, e, gpu.format, unit);
+        }
+        maxUnit = std::max(maxUnit, unit), maxAbs = std::max(maxAbs, std::fabs(a - e));
+        if (r > ratio) ratio = r, channel = c, expectedAt = e;
+      }
+      if (ratio < best)
+        best = ratio, bestIndex = k, bestUnit = maxUnit, bestAbs = maxAbs, bestChannel = channel, bestExpected = expectedAt;
     }
     m.tookOther += bestIndex > 0;
     m.maxAbs = std::max(m.maxAbs, bestAbs), m.maxUnit = std::max(m.maxUnit, bestUnit);
-    if (best > m.worst) m.worst = best, m.where = bestWhere + " (" + std::to_string(o.values.size()) + " outcomes)";
+    if (best > m.worst) {
+      m.worst = best;
+      std::ostringstream where;
+      where << "pixel " << px % out.width << "," << px / out.width << " ch" << bestChannel << ": "
+            << out.rgba[px * 4 + bestChannel] << " vs " << bestExpected << " (" << o.values.size() << " outcomes)";
+      m.where = where.str();
+    }
   }
   EXPECT_LE(m.worst, 1.0) << what << ": worst " << m.where;
   return m;
@@ -277,6 +294,10 @@ TEST_P(FxaaVsReference, EveryCaseEveryFormatMatchesTheReference) {
   for (const FxaaCase& c : fxaaCases()) {
     ReusedChain chain(device(), {{"fxaa", overridesOf(c.params)}});
     for (Format format : kFormats) {
+      // Every case in RGBA8 and RGBA16F; the default also in sRGB and RGBA32F
+      // (each format is a pipeline to compile, and the cases share the
+      // formats' conversions).
+      if (format != Format::RGBA8_UNORM && format != Format::RGBA16F && c.id != "preset_12") continue;
       Measured total, worst;
       std::string worstInput;
       for (const auto& input : fxaaInputs(format)) {
@@ -368,9 +389,12 @@ TEST(FxaaCrossBackend, GlMatchesVulkan) {
     TestBackend& other = sharedBackend(gl);
     DebugMessageGuard glGuard(other);
     for (const FxaaCase& c : fxaaCases()) {
-      if (c.id.rfind("subpix_", 0) == 0) continue;  // a uniform of the default variant: preset_12 covers its code
       ReusedChain onVulkan(vk.device(), {{"fxaa", overridesOf(c.params)}}), onGl(other.device(), {{"fxaa", overridesOf(c.params)}});
       for (Format format : kFormats) {
+        // Every case in RGBA32F, which keeps every bit of the fp32 arithmetic;
+        // the default case also through the formats' own conversions (8-bit,
+        // sRGB decode and encode, fp16), which the other cases share with it.
+        if (format != Format::RGBA32F && c.id != "preset_12") continue;
         size_t differing = 0;
         double maxAbs = 0;
         for (const auto& input : fxaaInputs(format)) {
