@@ -25,8 +25,20 @@ if(POSTFX_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The installable shared libraries, their install rules (cmake --install,
+# docs/install.md) and the tests that consume them from a prefix. Off in
+# sanitizer/fuzzer builds, whose runtimes are linked into executables only.
+if(POSTFX_BUILD_FUZZERS)
+  set(postfx_shared_default OFF)
+else()
+  set(postfx_shared_default ON)
+endif()
+option(POSTFX_BUILD_SHARED "Build and install the shared libraries" ${postfx_shared_default})
+
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/LibraryVariants.cmake)
 
 add_subdirectory(core)
 add_subdirectory(shaders_src)
@@ -37,6 +49,9 @@ if(POSTFX_BUILD_VULKAN)
   add_subdirectory(backends/vulkan)
 endif()
 add_subdirectory(support)
+if(POSTFX_BUILD_SHARED)
+  include(cmake/Install.cmake)
+endif()
 if(POSTFX_BUILD_TOOLS)
   add_subdirectory(cli)
   add_subdirectory(demo)

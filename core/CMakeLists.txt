@@ -13,10 +13,11 @@
 #              the build-time shader tool and the tests reach it through
 #              postfx::core_internal.
 
-# Everything but the embedded built-in effects. The build-time shader tool
-# (shaders_src/) links this too, so built-ins and user effects go through one
-# compiler path.
-add_library(postfx_core_base STATIC
+# Everything but the embedded built-in effects, compiled once
+# (cmake/LibraryVariants.cmake). The build-time shader tool (shaders_src/)
+# links the static postfx_core_base made of these objects, so built-ins and
+# user effects go through one compiler path.
+add_library(postfx_core_base_objects OBJECT
   src/error.cpp
   src/format.cpp
   src/color.cpp
@@ -59,15 +60,19 @@ add_library(postfx_core_base STATIC
   src/device/null_device.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_includes.cpp
 )
-target_include_directories(postfx_core_base
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-target_link_libraries(postfx_core_base
-  PRIVATE glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
-          SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json)
+set(POSTFX_CORE_PRIVATE_DEPS
+  glslang::glslang glslang::SPIRV glslang::HLSL glslang::glslang-default-resource-limits
+  SPIRV-Tools-opt SPIRV-Tools-static spirv-cross-core nlohmann_json::nlohmann_json)
+target_include_directories(postfx_core_base_objects
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+target_link_libraries(postfx_core_base_objects PRIVATE ${POSTFX_CORE_PRIVATE_DEPS})
 # ENABLE_HLSL: Debian's glslang is built with HLSL; the header hides its HLSL options without it.
 set_source_files_properties(src/compiler/glslang_compile.cpp PROPERTIES COMPILE_DEFINITIONS ENABLE_HLSL)
-postfx_warnings(postfx_core_base)
+postfx_objects(postfx_core_base_objects)
+
+add_library(postfx_core_base STATIC $<TARGET_OBJECTS:postfx_core_base_objects>)
+target_include_directories(postfx_core_base PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(postfx_core_base PRIVATE ${POSTFX_CORE_PRIVATE_DEPS})
 
 # The shader headers user HLSL may include as "postfx/...", embedded.
 file(GLOB POSTFX_SHADER_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders_src/include/postfx/*.hlsli)
@@ -82,13 +87,28 @@ add_custom_command(
   COMMENT "Embedding shader headers"
   VERBATIM)
 
-# The library hosts link: the base plus the built-in catalogue, whose
+# The built-in catalogue: the registry of the embedded effects, plus the
 # generated sources shaders_src/ adds to this target.
-add_library(postfx_core STATIC src/builtins/builtin_registry.cpp)
+add_library(postfx_core_builtin_objects OBJECT src/builtins/builtin_registry.cpp)
+target_include_directories(postfx_core_builtin_objects
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+postfx_objects(postfx_core_builtin_objects)
+
+# The library hosts link: the base plus the built-in catalogue. In this build
+# (tools, tests) the static archive...
+add_library(postfx_core STATIC $<TARGET_OBJECTS:postfx_core_builtin_objects>)
 add_library(postfx::core ALIAS postfx_core)
 target_link_libraries(postfx_core PUBLIC postfx_core_base)
-target_include_directories(postfx_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/internal)
-postfx_warnings(postfx_core)
+
+# ...and, from the same objects, the installed libpostfx_core.so.
+if(POSTFX_BUILD_SHARED)
+  add_library(postfx_core_shared SHARED
+    $<TARGET_OBJECTS:postfx_core_base_objects> $<TARGET_OBJECTS:postfx_core_builtin_objects>)
+  target_include_directories(postfx_core_shared
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(postfx_core_shared PRIVATE ${POSTFX_CORE_PRIVATE_DEPS})
+  postfx_shared_variant(postfx_core_shared core)
+endif()
 
 # The internal headers (see the top of this file), for code inside the
 # project only: the shader tool, the tests. Not installed.

@@ -1,6 +1,7 @@
 # Built-in effects: each effects/<name>.pfx with its HLSL is compiled at build
 # time by postfx-shaderc (the same compiler path as run-time user effects) into
-# a generated C++ source in the build folder, embedded in postfx::core.
+# a generated C++ source in the build folder, embedded in postfx::core (the
+# static archive and the installed shared library alike: no data path).
 # Depfiles make edits to any included .hlsli rebuild what uses it.
 
 add_executable(postfx-shaderc tool/shaderc_main.cpp)
@@ -73,5 +74,5 @@ list(APPEND generated_sources ${gen}/catalogue.cpp)
 
 # The custom commands live in this directory, so a target here drives them.
 add_custom_target(postfx_builtin_shaders DEPENDS ${generated_sources})
-target_sources(postfx_core PRIVATE ${generated_sources})
-add_dependencies(postfx_core postfx_builtin_shaders)
+target_sources(postfx_core_builtin_objects PRIVATE ${generated_sources})
+add_dependencies(postfx_core_builtin_objects postfx_builtin_shaders)

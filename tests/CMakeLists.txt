@@ -79,6 +79,11 @@ add_test(NAME core_public_headers
     "-DFILES=${core_public_headers}" -P ${CMAKE_CURRENT_SOURCE_DIR}/core_isolation.cmake)
 set_tests_properties(core_public_headers PROPERTIES LABELS "unit")
 
+# --- The installed package: exports, install layout, two consumers ----------
+if(POSTFX_BUILD_SHARED)
+  add_subdirectory(install)
+endif()
+
 # --- GPU tests: every backend, headless, debug layers on -----------------------
 if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   add_library(postfx_test_support STATIC

@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 #include "postfx/params.hpp"
 #include "postfx/plan.hpp"
 #include "postfx/registry.hpp"
@@ -125,7 +126,7 @@ struct ChainEntry {
   std::string origin;  // "built-in" or the effect file
 };
 
-class Chain {
+class POSTFX_CORE_API Chain {
  public:
   Chain(Device& device, Registry& registry, ChainOptions options = {});
   ~Chain();
@@ -181,12 +182,12 @@ class Chain {
   std::span<const IterationReport> lastIterations() const;
 
  private:
-  Result<size_t> resolvePosition(const Position& where) const;
-  EffectInstance* find(EffectHandle effect) const;
-  Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
-                                                      const ParamOverrides& params);
-  Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
-  void invalidate();
+  POSTFX_INTERNAL Result<size_t> resolvePosition(const Position& where) const;
+  POSTFX_INTERNAL EffectInstance* find(EffectHandle effect) const;
+  POSTFX_INTERNAL Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                                      const ParamOverrides& params);
+  POSTFX_INTERNAL Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
+  POSTFX_INTERNAL void invalidate();
 
   Registry& registry_;
   ChainOptions options_;

@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "postfx/error.hpp"
+#include "postfx/export.hpp"
 #include "postfx/format.hpp"
 
 namespace postfx {
@@ -86,7 +87,7 @@ struct DeviceInfo {
   uint32_t maxTextureSize = 0;
 };
 
-class Device {
+class POSTFX_CORE_API Device {
  public:
   virtual ~Device() = default;
   Device() = default;

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx {
 
@@ -34,19 +35,19 @@ struct PipelineShape {
 
 // The module's header and instruction stream are well formed and it has an
 // OpEntryPoint `entry` of `stage`'s execution model.
-Status checkSpirvModule(std::span<const uint32_t> words, bool fragment, std::string_view entry,
+POSTFX_CORE_API Status checkSpirvModule(std::span<const uint32_t> words, bool fragment, std::string_view entry,
                         std::string_view pipelineName);
 // createPipeline: both modules, the limits, the target format.
-Status checkPipelineDesc(const PipelineDesc& desc, const DeviceLimits& limits, std::string_view pipelineName);
+POSTFX_CORE_API Status checkPipelineDesc(const PipelineDesc& desc, const DeviceLimits& limits, std::string_view pipelineName);
 
 // draw, in this order: the pipeline handle (nullptr: not live), the target
 // (nullptr: not live) against the pipeline, the input count and uniform size;
 // then per input its texture (live or not), that it is not the target, its filter.
-Status checkDrawPipeline(const PassDesc& pass, const PipelineShape* pipeline);
-Status checkDrawTarget(const PassDesc& pass, const PipelineShape& pipeline, const TextureDesc* target);
-Status checkDrawInput(const PassDesc& pass, const PipelineShape& pipeline, size_t input, bool live);
+POSTFX_CORE_API Status checkDrawPipeline(const PassDesc& pass, const PipelineShape* pipeline);
+POSTFX_CORE_API Status checkDrawTarget(const PassDesc& pass, const PipelineShape& pipeline, const TextureDesc* target);
+POSTFX_CORE_API Status checkDrawInput(const PassDesc& pass, const PipelineShape& pipeline, size_t input, bool live);
 
 // createTexture: a size within 1..maxSide and a known format.
-Status checkTextureDesc(const TextureDesc& desc, uint32_t maxSide);
+POSTFX_CORE_API Status checkTextureDesc(const TextureDesc& desc, uint32_t maxSide);
 
 }  // namespace postfx

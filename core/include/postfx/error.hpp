@@ -8,6 +8,8 @@
 #include <utility>
 #include <variant>
 
+#include "postfx/export.hpp"
+
 namespace postfx {
 
 enum class ErrorCode {
@@ -27,7 +29,7 @@ enum class ErrorCode {
   Unsupported,        // the device cannot do what was asked
 };
 
-const char* toString(ErrorCode code);
+POSTFX_CORE_API const char* toString(ErrorCode code);
 
 struct SourceLocation {
   std::string file;  // empty when the error is not tied to a file
@@ -41,10 +43,10 @@ struct Error {
   SourceLocation where;   // optional
 
   // "file:line:col: error[Code]: message" (parts omitted when unknown).
-  std::string describe() const;
+  POSTFX_CORE_API std::string describe() const;
 };
 
-Error makeError(ErrorCode code, std::string message, SourceLocation where = {});
+POSTFX_CORE_API Error makeError(ErrorCode code, std::string message, SourceLocation where = {});
 
 // A minimal expected<T, Error>. Access to value() on an error is a programming
 // error (asserts); check ok() first.

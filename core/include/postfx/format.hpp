@@ -7,6 +7,8 @@
 #include <optional>
 #include <string_view>
 
+#include "postfx/export.hpp"
+
 namespace postfx {
 
 enum class Format : uint8_t {
@@ -28,7 +30,7 @@ constexpr size_t bytesPerPixel(Format f) {
 constexpr bool isFloat(Format f) { return f == Format::RGBA16F || f == Format::RGBA32F; }
 constexpr bool isSrgb(Format f) { return f == Format::RGBA8_SRGB; }
 
-std::string_view toString(Format f);  // "rgba8", "rgba8_srgb", "rgba16f", "rgba32f"
-std::optional<Format> parseFormat(std::string_view name);
+POSTFX_CORE_API std::string_view toString(Format f);  // "rgba8", "rgba8_srgb", "rgba16f", "rgba32f"
+POSTFX_CORE_API std::optional<Format> parseFormat(std::string_view name);
 
 }  // namespace postfx

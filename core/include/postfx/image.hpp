@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "postfx/export.hpp"
 #include "postfx/format.hpp"
 
 namespace postfx {
@@ -16,7 +17,7 @@ struct Image {
   std::vector<uint8_t> bytes;  // width * height * bytesPerPixel(format)
 
   Image() = default;
-  Image(uint32_t w, uint32_t h, Format f);
+  POSTFX_CORE_API Image(uint32_t w, uint32_t h, Format f);
   size_t pixelCount() const { return size_t(width) * height; }
   size_t byteSize() const { return pixelCount() * bytesPerPixel(format); }
 };
@@ -31,10 +32,10 @@ struct PixelsD {
 };
 
 // Decode to the values a shader would read.
-PixelsD decode(const Image& image);
+POSTFX_CORE_API PixelsD decode(const Image& image);
 // Encode shader-view values the way a render target of `format` stores them:
 // UNORM clamps to [0,1] and rounds to nearest; sRGB encodes first; half rounds
 // to nearest even.
-Image encode(const PixelsD& pixels, Format format);
+POSTFX_CORE_API Image encode(const PixelsD& pixels, Format format);
 
 }  // namespace postfx

@@ -12,10 +12,11 @@
 
 #include "postfx/device.hpp"
 #include "postfx/device_checks.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx {
 
-class NullDevice final : public Device {
+class POSTFX_CORE_API NullDevice final : public Device {
  public:
   explicit NullDevice(DeviceLimits limits = {}, uint32_t maxTextureSize = 16384);
 
@@ -44,7 +45,7 @@ class NullDevice final : public Device {
   const std::vector<std::string>& lastFrame() const { return lastFrame_; }
 
  private:
-  struct PipelineRecord {
+  struct POSTFX_INTERNAL PipelineRecord {
     std::string name;
     PipelineShape shape() const { return {name, textureCount, uniformBytes, targetFormat}; }
     uint32_t textureCount = 0, uniformBytes = 0;

@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "postfx/error.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx {
 
 enum class ParamType : uint8_t { Float, Float2, Float3, Float4, Int, Bool, Enum, Float4x4 };
-std::string_view toString(ParamType type);
-int componentCount(ParamType type);  // 1 for scalars, bools and enums; 16 for float4x4
+POSTFX_CORE_API std::string_view toString(ParamType type);
+POSTFX_CORE_API int componentCount(ParamType type);  // 1 for scalars, bools and enums; 16 for float4x4
 
 // The most components a parameter has (float4x4).
 inline constexpr int kMaxParamComponents = 16;
@@ -27,7 +28,7 @@ inline constexpr int kMaxParamComponents = 16;
 // Enum accepts the choice's name.
 using ParamValue = std::variant<bool, int64_t, double, std::array<double, 2>, std::array<double, 3>,
                                 std::array<double, 4>, std::string, std::array<double, 16>>;
-std::string toString(const ParamValue& value);
+POSTFX_CORE_API std::string toString(const ParamValue& value);
 
 // Normalised storage of one parameter's value: components (Enum: the index;
 // Float4x4: m[row][col] at 4·row + col). Unused components are 0.
@@ -51,11 +52,11 @@ struct ParamDesc {
 };
 
 // Checks `value` against `desc`: WrongType or OutOfRange naming the parameter.
-Result<ParamComponents> checkParam(const ParamDesc& desc, const ParamValue& value);
-ParamValue toValue(const ParamDesc& desc, const ParamComponents& components);
+POSTFX_CORE_API Result<ParamComponents> checkParam(const ParamDesc& desc, const ParamValue& value);
+POSTFX_CORE_API ParamValue toValue(const ParamDesc& desc, const ParamComponents& components);
 // Parses text such as "0.3", "1,0.5,0", "true", "yiq" for `desc`; a float4x4
 // is 16 comma-separated numbers, row by row.
-Result<ParamValue> parseParamText(const ParamDesc& desc, std::string_view text);
+POSTFX_CORE_API Result<ParamValue> parseParamText(const ParamDesc& desc, std::string_view text);
 
 // Name/value pairs given at insert time, applied over the defaults.
 using ParamOverrides = std::vector<std::pair<std::string, ParamValue>>;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx {
 
@@ -74,7 +75,7 @@ struct Plan {
   bool naive = false;                // planned with ChainOptions::naive
 
   // A few lines a person can read (used in docs and notes).
-  std::string describe() const;
+  POSTFX_CORE_API std::string describe() const;
 };
 
 }  // namespace postfx

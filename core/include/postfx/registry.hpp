@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "postfx/error.hpp"
+#include "postfx/export.hpp"
 #include "postfx/params.hpp"
 
 namespace postfx {
@@ -52,7 +53,7 @@ struct ShaderCacheStats {
   uint64_t compilations = 0;  // calls into the compiler (failed ones too)
 };
 
-class Registry {
+class POSTFX_CORE_API Registry {
  public:
   // A registry with no effects and no search path (see withBuiltins()).
   // `vertexSpirv`: the full-screen vertex shader writing TEXCOORD0;
@@ -102,14 +103,14 @@ class Registry {
   const ShaderCacheStats& compileStats() const;
 
  private:
-  Result<std::shared_ptr<const EffectDefinition>> loadBuiltin(const BuiltinEffect& builtin);
-  Result<std::shared_ptr<const EffectDefinition>> loadFile(const std::filesystem::path& path);
-  Result<std::shared_ptr<const EffectDefinition>> compileFile(const std::filesystem::path& path);
+  POSTFX_INTERNAL Result<std::shared_ptr<const EffectDefinition>> loadBuiltin(const BuiltinEffect& builtin);
+  POSTFX_INTERNAL Result<std::shared_ptr<const EffectDefinition>> loadFile(const std::filesystem::path& path);
+  POSTFX_INTERNAL Result<std::shared_ptr<const EffectDefinition>> compileFile(const std::filesystem::path& path);
 
   // The shader cache, cached definitions, the vertex shaders and the chain's
   // own shaders (core/internal/postfx/registry_internals.hpp), and what only
   // the chain reaches through them.
-  struct Internals;
+  struct POSTFX_INTERNAL Internals;
   friend struct RegistryAccess;
 
   std::vector<BuiltinEffect> builtins_;

@@ -59,6 +59,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx::gl {
 
@@ -77,7 +78,7 @@ struct DeviceOptions {
   bool captureDebugOutput = false;
 };
 
-class GlDevice final : public postfx::Device {
+class POSTFX_GL_API GlDevice final : public postfx::Device {
  public:
   ~GlDevice() override;
 
@@ -110,16 +111,16 @@ class GlDevice final : public postfx::Device {
   // Spirv or Glsl: the path chosen at creation.
   ShaderPath activeShaderPath() const;
 
-  struct Impl;  // private (src/gl_device_impl.hpp)
+  struct POSTFX_INTERNAL Impl;  // private (src/gl_device_impl.hpp)
 
  private:
-  explicit GlDevice(std::unique_ptr<Impl> impl);
+  POSTFX_INTERNAL explicit GlDevice(std::unique_ptr<Impl> impl);
   friend Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
 
   std::unique_ptr<Impl> impl_;
 };
 
 // Uses the GL context current on the calling thread.
-Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
+POSTFX_GL_API Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
 
 }  // namespace postfx::gl

@@ -74,6 +74,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx::vulkan {
 
@@ -117,10 +118,10 @@ struct State;
 }
 
 class VulkanDevice;
-Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options = {});
-Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host);
+POSTFX_VULKAN_API Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options = {});
+POSTFX_VULKAN_API Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host);
 
-class VulkanDevice final : public postfx::Device {
+class POSTFX_VULKAN_API VulkanDevice final : public postfx::Device {
  public:
   // Waits for postfx's own work, then destroys what postfx created (and, in
   // headless mode, the device and instance). Unsubmitted work is discarded.
@@ -171,7 +172,7 @@ class VulkanDevice final : public postfx::Device {
   void recordDebugMessage(std::string message);
 
  private:
-  explicit VulkanDevice(std::unique_ptr<detail::State> state);
+  POSTFX_INTERNAL explicit VulkanDevice(std::unique_ptr<detail::State> state);
   friend Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions&);
   friend Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext&);
 

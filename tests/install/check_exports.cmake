@@ -1,0 +1,83 @@
+# Script mode (tests/install/CMakeLists.txt): what a shared library exports.
+#   LIBRARY   the built .so           SONAME    the SONAME it must carry
+#   ARCHIVES  the static archives of the same objects ('|'-separated)
+#   PUBLIC    demangled names that must be exported ('|'-separated)
+#   HIDDEN    demangled names that must not be, each of which must be defined
+#             in ARCHIVES (so a renamed internal cannot make the check vacuous)
+# Also fails when any exported symbol lies outside postfx:: and the standard
+# library's templates (std::, __gnu_cxx::): e.g. a glslang, SPIRV-Tools,
+# SPIRV-Cross or nlohmann symbol of the copies linked into the library.
+cmake_minimum_required(VERSION 3.25)  # script mode: today's policies
+foreach(var LIBRARY SONAME ARCHIVES PUBLIC HIDDEN NM READELF)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "check_exports: -D${var}= missing")
+  endif()
+  string(REPLACE "|" ";" ${var} "${${var}}")
+endforeach()
+
+execute_process(COMMAND ${READELF} -d ${LIBRARY} RESULT_VARIABLE rc OUTPUT_VARIABLE dynamic ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "check_exports: readelf -d ${LIBRARY} failed: ${err}")
+endif()
+if(NOT dynamic MATCHES "\\(SONAME\\)[^\n]*\\[([^]\n]*)\\]")
+  message(FATAL_ERROR "check_exports: ${LIBRARY} has no SONAME")
+endif()
+if(NOT CMAKE_MATCH_1 STREQUAL SONAME)
+  message(FATAL_ERROR "check_exports: ${LIBRARY} has SONAME ${CMAKE_MATCH_1}, expected ${SONAME}")
+endif()
+
+# Demangled names only (nm -C prints "ADDRESS TYPE NAME").
+function(symbol_names out)
+  execute_process(COMMAND ${NM} -C --defined-only ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE text ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "check_exports: nm ${ARGN} failed: ${err}")
+  endif()
+  string(REGEX REPLACE "(^|\n)[0-9a-f]* *[A-Za-z] " "\\1" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+symbol_names(exported -D ${LIBRARY})
+symbol_names(archived ${ARCHIVES})
+
+set(problems "")
+foreach(name IN LISTS PUBLIC)
+  string(FIND "${exported}" "${name}" at)
+  if(at EQUAL -1)
+    string(APPEND problems "  public API not exported: ${name}\n")
+  endif()
+endforeach()
+foreach(name IN LISTS HIDDEN)
+  string(FIND "${archived}" "${name}" at)
+  if(at EQUAL -1)
+    string(APPEND problems "  internal symbol not defined in the objects at all (update the test): ${name}\n")
+  endif()
+  string(FIND "${exported}" "${name}" at)
+  if(NOT at EQUAL -1)
+    string(APPEND problems "  internal symbol exported: ${name}\n")
+  endif()
+endforeach()
+
+string(REPLACE "\n" ";" exported_list "${exported}")
+set(count 0)
+set(postfx_count 0)
+foreach(symbol IN LISTS exported_list)
+  if(symbol STREQUAL "")
+    continue()
+  endif()
+  math(EXPR count "${count} + 1")
+  string(REGEX REPLACE "^(typeinfo for |typeinfo name for |vtable for |VTT for |guard variable for )" "" name "${symbol}")
+  # An optional return type made of builtin type words (templates print one).
+  string(REGEX REPLACE "^([a-z]+ )+" "" name "${name}")
+  if(name MATCHES "^postfx::")
+    math(EXPR postfx_count "${postfx_count} + 1")
+  elseif(NOT name MATCHES "^(std|__gnu_cxx)::")
+    string(APPEND problems "  exported symbol outside postfx:: and the standard library: ${symbol}\n")
+  endif()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "check_exports: ${LIBRARY}\n${problems}")
+endif()
+list(LENGTH PUBLIC public_count)
+list(LENGTH HIDDEN hidden_count)
+message(STATUS "check_exports: ${LIBRARY}: SONAME ${SONAME}; ${count} symbols exported, ${postfx_count} of them "
+               "postfx::, the rest standard-library template instances; ${public_count} public names present, "
+               "${hidden_count} internal names hidden")
