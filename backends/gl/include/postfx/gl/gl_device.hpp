@@ -50,7 +50,7 @@
 // - No context of its own and no libOSMesa: the host brings the context. A
 //   headless one for tools, tests and CI is postfx::support::OsmesaContext
 //   (support/include/postfx/support/osmesa_context.hpp, library
-//   postfx::gl_osmesa).
+//   postfx::gl_osmesa; in postfx's source tree only, not installed).
 #pragma once
 
 #include <cstdint>
