@@ -27,8 +27,10 @@ endif()
 
 # The installable shared libraries, their install rules (cmake --install,
 # docs/install.md) and the tests that consume them from a prefix. Off in
-# sanitizer/fuzzer builds, whose runtimes are linked into executables only.
-if(POSTFX_BUILD_FUZZERS)
+# sanitizer/fuzzer builds, whose runtimes are linked into executables only,
+# and when postfx is a subproject (add_subdirectory: the parent links the
+# static targets and installs what it chooses).
+if(POSTFX_BUILD_FUZZERS OR NOT POSTFX_TOP_LEVEL)
   set(postfx_shared_default OFF)
 else()
   set(postfx_shared_default ON)
