@@ -25,8 +25,22 @@ if(POSTFX_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The installable shared libraries, their install rules (cmake --install,
+# docs/install.md) and the tests that consume them from a prefix. Off in
+# sanitizer/fuzzer builds, whose runtimes are linked into executables only,
+# and when postfx is a subproject (add_subdirectory: the parent links the
+# static targets and installs what it chooses).
+if(POSTFX_BUILD_FUZZERS OR NOT POSTFX_TOP_LEVEL)
+  set(postfx_shared_default OFF)
+else()
+  set(postfx_shared_default ON)
+endif()
+option(POSTFX_BUILD_SHARED "Build and install the shared libraries" ${postfx_shared_default})
+
+include(GNUInstallDirs)
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/LibraryVariants.cmake)
 
 add_subdirectory(core)
 add_subdirectory(shaders_src)
@@ -37,6 +51,9 @@ if(POSTFX_BUILD_VULKAN)
   add_subdirectory(backends/vulkan)
 endif()
 add_subdirectory(support)
+if(POSTFX_BUILD_SHARED)
+  include(cmake/Install.cmake)
+endif()
 if(POSTFX_BUILD_TOOLS)
   add_subdirectory(cli)
   add_subdirectory(demo)

@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 #include "postfx/params.hpp"
 #include "postfx/plan.hpp"
 #include "postfx/registry.hpp"
@@ -136,7 +137,7 @@ struct ChainEntry {
   std::string origin;  // "built-in" or the effect file
 };
 
-class Chain {
+class POSTFX_CORE_API Chain {
  public:
   Chain(Device& device, Registry& registry, ChainOptions options = {});
   ~Chain();
@@ -196,15 +197,15 @@ class Chain {
   std::span<const IterationReport> lastIterations() const;
 
  private:
-  Result<size_t> resolvePosition(const Position& where) const;
-  EffectInstance* find(EffectHandle effect) const;
-  Status setPath(EffectInstance& instance, size_t param, const std::string& path);
-  Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
-                                                      const ParamOverrides& params);
-  Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
-  void invalidate();
-  Status refuseIfLost() const;          // DeviceLost once a device call reported a loss
-  void noteLoss(const Error& error);    // remembers a DeviceLost error
+  POSTFX_INTERNAL Result<size_t> resolvePosition(const Position& where) const;
+  POSTFX_INTERNAL EffectInstance* find(EffectHandle effect) const;
+  POSTFX_INTERNAL Status setPath(EffectInstance& instance, size_t param, const std::string& path);
+  POSTFX_INTERNAL Result<std::unique_ptr<EffectInstance>> instantiate(std::shared_ptr<const EffectDefinition> def,
+                                                                      const ParamOverrides& params);
+  POSTFX_INTERNAL Result<const Program*> programFor(const TextureDesc& input);  // planned now if needed
+  POSTFX_INTERNAL void invalidate();
+  POSTFX_INTERNAL Status refuseIfLost() const;        // DeviceLost once a device call reported a loss
+  POSTFX_INTERNAL void noteLoss(const Error& error);  // remembers a DeviceLost error
 
   Registry& registry_;
   ChainOptions options_;

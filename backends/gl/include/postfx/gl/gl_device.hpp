@@ -60,7 +60,7 @@
 // - No context of its own and no libOSMesa: the host brings the context. A
 //   headless one for tools, tests and CI is postfx::support::OsmesaContext
 //   (support/include/postfx/support/osmesa_context.hpp, library
-//   postfx::gl_osmesa).
+//   postfx::gl_osmesa; in postfx's source tree only, not installed).
 #pragma once
 
 #include <cstdint>
@@ -69,6 +69,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx::gl {
 
@@ -90,7 +91,7 @@ struct DeviceOptions {
   bool checkErrors = true;
 };
 
-class GlDevice final : public postfx::Device {
+class POSTFX_GL_API GlDevice final : public postfx::Device {
  public:
   ~GlDevice() override;
 
@@ -123,16 +124,16 @@ class GlDevice final : public postfx::Device {
   // Spirv or Glsl: the path chosen at creation.
   ShaderPath activeShaderPath() const;
 
-  struct Impl;  // private (src/gl_device_impl.hpp)
+  struct POSTFX_INTERNAL Impl;  // private (src/gl_device_impl.hpp)
 
  private:
-  explicit GlDevice(std::unique_ptr<Impl> impl);
+  POSTFX_INTERNAL explicit GlDevice(std::unique_ptr<Impl> impl);
   friend Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
 
   std::unique_ptr<Impl> impl_;
 };
 
 // Uses the GL context current on the calling thread.
-Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
+POSTFX_GL_API Result<std::unique_ptr<GlDevice>> createDevice(const DeviceOptions& options);
 
 }  // namespace postfx::gl

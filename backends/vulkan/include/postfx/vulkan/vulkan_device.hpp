@@ -100,6 +100,7 @@
 #include <vector>
 
 #include "postfx/device.hpp"
+#include "postfx/export.hpp"
 
 namespace postfx::vulkan {
 
@@ -153,10 +154,10 @@ struct State;
 }
 
 class VulkanDevice;
-Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options = {});
-Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host);
+POSTFX_VULKAN_API Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions& options = {});
+POSTFX_VULKAN_API Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext& host);
 
-class VulkanDevice final : public postfx::Device {
+class POSTFX_VULKAN_API VulkanDevice final : public postfx::Device {
  public:
   // Waits for postfx's own work, then destroys what postfx created (and, in
   // headless mode, the device and instance). Unsubmitted work is discarded.
@@ -215,7 +216,7 @@ class VulkanDevice final : public postfx::Device {
   void setResultHookForTesting(std::function<VkResult(std::string_view call)> hook);
 
  private:
-  explicit VulkanDevice(std::unique_ptr<detail::State> state);
+  POSTFX_INTERNAL explicit VulkanDevice(std::unique_ptr<detail::State> state);
   friend Result<std::unique_ptr<VulkanDevice>> createHeadlessDevice(const HeadlessOptions&);
   friend Result<std::unique_ptr<VulkanDevice>> createDevice(const HostContext&);
 
