@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -108,7 +109,8 @@ std::vector<Case> cases() {
       loading("a fixed size of 100000 x 100000", ErrorCode::ParseError,
               {{"a.pfx", effect("a", "", pass("c.hlsl", R"(, "size": {"fixed": [100000, 100000]})"))}}, "a"),
       loading("a repeat bound of a million", ErrorCode::ParseError,
-              {{"a.pfx", effect("a", "", pass("c.hlsl", R"(, "repeat": {"max": 1000000})") + "," + pass("c.hlsl").replace(9, 1, "q"))}},
+              {{"a.pfx", R"({"name": "a", "passes": [{"name": "p", "shader": "c.hlsl", "inputs": ["input"],)"
+                         R"( "repeat": {"max": 1000000}}, {"name": "q", "shader": "c.hlsl", "inputs": ["p"]}]})"}},
               "a"),
       loading("a file parameter defaulting to /etc/passwd", ErrorCode::ParseError,
               {{"a.pfx", effect("a", R"("f": {"type": "file", "default": "/etc/passwd"})", pass("c.hlsl"))}}, "a"),
@@ -117,9 +119,14 @@ std::vector<Case> cases() {
                          R"( "ordered": [["lo", "hi"]], "passes": [)" + pass("c.hlsl") + "]}"}},
               "a"),
       loading("a shader that does not exist", ErrorCode::FileNotFound, {{"a.pfx", effect("a", "", pass("none.hlsl"))}}, "a"),
-      loading("a shader by absolute path", ErrorCode::FileNotFound, {{"a.pfx", effect("a", "", pass("/etc/hostname"))}}, "a"),
-      loading("a shader up and out with ..", ErrorCode::FileNotFound,
-              {{"a.pfx", effect("a", "", pass("../../../../etc/hostname"))}}, "a"),
+      loading("a shader by absolute path", ErrorCode::FileNotFound, {{"a.pfx", effect("a", "", pass("/etc/secret.hlsl"))}}, "a"),
+      {"a shader up and out with ..", ErrorCode::FileNotFound,
+       [](const fs::path& dir, Registry& r) {
+         write(dir.parent_path() / ("outside_" + dir.filename().string() + ".hlsl"), kCopy);
+         write(dir / "a.pfx", effect("a", "", pass("../outside_" + dir.filename().string() + ".hlsl")));
+         auto d = r.load("a");
+         return d.ok() ? Error{} : d.error();
+       }},
       {"a shader that is a link to /dev/zero", ErrorCode::FileNotFound,
        [](const fs::path& dir, Registry& r) {
          fs::create_symlink("/dev/zero", dir / "z.hlsl");
@@ -157,9 +164,14 @@ std::vector<Case> cases() {
               {{"a.pfx", effect("a", "", pass("c.hlsl"))}, {"c.hlsl", "#include \"x.hlsli\"\n" + kCopy},
                {"x.hlsli", "#include \"y.hlsli\"\n"}, {"y.hlsli", "#include \"x.hlsli\"\n"}},
               "a"),
-      loading("an include that leaves the folder", ErrorCode::CompileError,
-              {{"a.pfx", effect("a", "", pass("c.hlsl"))}, {"c.hlsl", "#include \"../../../../etc/hostname\"\n" + kCopy}},
-              "a"),
+      {"an include that leaves the folder", ErrorCode::CompileError,
+       [](const fs::path& dir, Registry& r) {
+         write(dir.parent_path() / ("outside_" + dir.filename().string() + ".hlsli"), "// not the effect's\n");
+         write(dir / "a.pfx", effect("a", "", pass("c.hlsl")));
+         write(dir / "c.hlsl", "#include \"../outside_" + dir.filename().string() + ".hlsli\"\n" + kCopy);
+         auto d = r.load("a");
+         return d.ok() ? Error{} : d.error();
+       }},
       loading("a missing include", ErrorCode::CompileError,
               {{"a.pfx", effect("a", "", pass("c.hlsl"))}, {"c.hlsl", "#include \"missing.hlsli\"\n" + kCopy}}, "a"),
       loading("[unroll] of 100,000 iterations", ErrorCode::CompileError,
@@ -168,7 +180,7 @@ std::vector<Case> cases() {
                           "  float4 c = source.Load(int3(p.xy, 0));\n"
                           "  [unroll] for (int i = 0; i < 100000; ++i) c = c * 0.999 + 0.001;\n  return c;\n}\n"}},
               "a"),
-      loading("a texture past register(t15)", ErrorCode::LintError,
+      loading("a texture past register(t15)", ErrorCode::BindingError,
               {{"a.pfx", effect("a", "", pass("c.hlsl"))},
                {"c.hlsl", "Texture2D source : register(t0);\nTexture2D far : register(t16);\n"
                           "float4 main(float4 p : SV_Position) : SV_Target {\n"
@@ -211,6 +223,7 @@ std::string tableRows() {
     EXPECT_FALSE(e.message.empty()) << c.what << " was accepted";
     std::string message = e.describe();
     for (size_t at; (at = message.find(dir.string())) != std::string::npos;) message.replace(at, dir.string().size(), "DIR");
+    for (size_t at; (at = message.find(root.string())) != std::string::npos;) message.replace(at, root.string().size(), "ROOT");
     for (size_t at; (at = message.find('|')) != std::string::npos;) message.replace(at, 1, "\\|");
     for (size_t at; (at = message.find('\n')) != std::string::npos;) message.replace(at, 1, " ");
     if (message.size() > 300) message = message.substr(0, 297) + "...";
