@@ -249,3 +249,27 @@ TEST_F(PlanOnNullDevice, FusedRunsSplitAtThePassLimits) {
 
 }  // namespace
 }  // namespace postfx
+
+namespace postfx {
+namespace {
+
+// A chain of scaled passes grows past the device's largest texture: refused
+// at plan, naming the pass and the limit (the size saturates instead of
+// overflowing uint32).
+TEST(PlanLimits, APassLargerThanTheDeviceAllowsIsRefusedByName) {
+  NullDevice small(DeviceLimits{}, 1024);
+  Chain chain(small, unitRegistry());
+  ASSERT_TRUE(chain.insert("upscale16").ok());  // tests/effects/upscale16.pfx
+  auto fits = chain.plan({64, 30, Format::RGBA8_UNORM});
+  EXPECT_TRUE(fits.ok()) << "1024 x 480 fits: " << fits.error().describe();
+  for (int i = 0; i < 9; ++i) ASSERT_TRUE(chain.insert("upscale16").ok());  // 16^10 x the input: past uint32
+  auto p = chain.plan({64, 30, Format::RGBA8_UNORM});
+  ASSERT_FALSE(p.ok());
+  std::cout << "  " << p.error().describe() << "\n";
+  EXPECT_EQ(p.error().code, ErrorCode::Unsupported);
+  EXPECT_NE(p.error().message.find("pass 'upscale16.up' would be 16384x7680"), std::string::npos);
+  EXPECT_NE(p.error().message.find("past the device's largest texture side (1024)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace postfx

@@ -249,6 +249,7 @@ Result<const Program*> Chain::programFor(const TextureDesc& input) {
   std::vector<EffectState> states;
   for (const auto& e : effects_) states.push_back(e->state());
   ChainSnapshot snapshot{states, options_, !RegistryAccess::chainShaders(registry_).countChanged.empty(), 0};
+  if (executor_->deviceInfo().maxTextureSize > 0) snapshot.maxTextureSize = executor_->deviceInfo().maxTextureSize;
   // Fused passes and pass variants compile through the registry's shader cache.
   const ShaderCompiler compile = [this](const ShaderSource& source, const CompileOptions& options) {
     const size_t before = registry_.compileStats().compilations;

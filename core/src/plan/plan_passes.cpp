@@ -10,8 +10,11 @@
 namespace postfx {
 namespace {
 
+// Saturates instead of overflowing: a chain of scaled passes can grow past
+// any texture size (planPass refuses it by name).
 uint32_t scaled(uint32_t size, double scale) {
-  return std::max<uint32_t>(1, uint32_t(std::ceil(double(size) * scale - 1e-9)));
+  const double s = std::ceil(double(size) * scale - 1e-9);
+  return s >= double(UINT32_MAX) ? UINT32_MAX : std::max<uint32_t>(1, uint32_t(s));
 }
 
 // Plans the units one after another; `current` is what the next unit reads.
@@ -258,6 +261,11 @@ Status PassPlanner::planPass(uint32_t ii, size_t p, bool lastUnit, EffectPasses&
   const bool last = int64_t(p) == ep.outputPass;
   const TextureDesc first = pass.inputs.empty() ? effectInput : descOf(pass.inputs.front(), effect);
   TextureDesc out = sizeOf(effect, p, first, ep, effectInput);
+  if (out.width > chain_.maxTextureSize || out.height > chain_.maxTextureSize)
+    return makeError(ErrorCode::Unsupported,
+                     "pass '" + effect.def->desc.name + "." + cp.desc.name + "' would be " + std::to_string(out.width) +
+                         "x" + std::to_string(out.height) + ": past the device's largest texture side (" +
+                         std::to_string(chain_.maxTextureSize) + ")");
   out.format = (last && lastUnit) ? outputFormat_
                : last             ? chain_.options.intermediateFormat
                                   : passFormat(effect, cp.desc).value_or(chain_.options.intermediateFormat);

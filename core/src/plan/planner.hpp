@@ -28,6 +28,7 @@ struct ChainSnapshot {
   ChainOptions options;
   bool hasChangeDetector = false;        // shaders for "repeat until unchanged" exist
   uint32_t compilations = 0;             // copied into Plan::compilations
+  uint32_t maxTextureSize = 16384;       // the device's largest texture side; larger passes are refused
 };
 
 // The compiler is used for fused passes not in `fusion` and pass variants

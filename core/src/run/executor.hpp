@@ -40,6 +40,7 @@ class Executor {
   ~Executor();
   Executor(const Executor&) = delete;
   Executor& operator=(const Executor&) = delete;
+  const DeviceInfo& deviceInfo() const { return device_.info(); }
 
   // Makes a new effect's objects: generated resources (uploaded), and one
   // pipeline per pass in its format (so backend errors surface now). On
