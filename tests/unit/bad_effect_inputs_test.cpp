@@ -21,15 +21,14 @@
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
 #include "postfx/registry.hpp"
+#include "unit/effect_file_text.hpp"
 
 using namespace postfx;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCopy =
-    "Texture2D source : register(t0);\n"
-    "float4 main(float4 p : SV_Position) : SV_Target { return source.Load(int3(p.xy, 0)); }\n";
+const std::string& kCopy = postfx::testing::kCopyShader;
 
 std::string pass(const std::string& shader, const std::string& extra = "") {
   return R"({"name": "p", "shader": ")" + shader + R"(", "inputs": ["input"])" + extra + "}";

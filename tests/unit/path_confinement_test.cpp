@@ -11,19 +11,15 @@
 #include <iostream>
 
 #include "postfx/registry.hpp"
+#include "unit/effect_file_text.hpp"
 
 using namespace postfx;
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCopyShader =
-    "Texture2D source : register(t0);\n"
-    "float4 main(float4 p : SV_Position) : SV_Target { return source.Load(int3(p.xy, 0)); }\n";
-
-std::string effectJson(const std::string& name, const std::string& shader) {
-  return R"({"name": ")" + name + R"(", "passes": [{"name": "p", "shader": ")" + shader + R"(", "inputs": ["input"]}]})";
-}
+using postfx::testing::effectJson;
+using postfx::testing::kCopyShader;
 
 class PathConfinement : public ::testing::Test {
  protected:

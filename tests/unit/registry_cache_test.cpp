@@ -287,9 +287,9 @@ TEST_F(RegistryCache, SameSizeEditWithTheOldMtimeIsReloaded) {
   EXPECT_TRUE(renamed->has_value()) << "the replacement was missed";
 }
 
-// A stamp taken right after a write is racy: checked by content (a read, no
-// compile) until the window has passed, then by one stat again.
-TEST_F(RegistryCache, AFreshlyWrittenFileIsCheckedByContent) {
+// A stamp taken right after a write is racy and checked by content: an
+// unchanged file must not read as changed (no reload, no compile).
+TEST_F(RegistryCache, AFreshlyWrittenUnchangedFileIsNotAReload) {
   const fs::path fx = writeEffect("a", kCopy);
   Registry r = registry();
   auto old = mustLoad(r, fx);
