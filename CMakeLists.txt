@@ -25,12 +25,22 @@ if(POSTFX_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer build (tools/sanitize.sh runs
+# the unit, CLI and Vulkan tests in one). vptr is off: Debian's glslang is
+# built without RTTI, so UBSan's dynamic-type check cannot read its classes.
+option(POSTFX_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(POSTFX_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # The installable shared libraries, their install rules (cmake --install,
 # docs/install.md) and the tests that consume them from a prefix. Off in
 # sanitizer/fuzzer builds, whose runtimes are linked into executables only,
 # and when postfx is a subproject (add_subdirectory: the parent links the
 # static targets and installs what it chooses).
-if(POSTFX_BUILD_FUZZERS OR NOT POSTFX_TOP_LEVEL)
+if(POSTFX_BUILD_FUZZERS OR POSTFX_SANITIZE OR NOT POSTFX_TOP_LEVEL)
   set(postfx_shared_default OFF)
 else()
   set(postfx_shared_default ON)

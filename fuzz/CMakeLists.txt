@@ -1,5 +1,6 @@
 # libFuzzer targets (POSTFX_BUILD_FUZZERS, clang only): image decoding, the
-# CLI's argument parser, the demo's glTF loader. Built in their own build
+# CLI's argument parser, the demo's glTF loader, the effect-file parser and
+# linker, LUT files (.cube and PNG strips). Built in their own build
 # folder by tools/fuzz.sh with -fsanitize=fuzzer,address,undefined; the
 # top-level CMakeLists adds the sanitizer flags to everything in that build.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -7,9 +8,9 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 find_package(TinyGLTF CONFIG REQUIRED)
 
-# The fuzzed code needs only the core's basics (errors, formats, images,
-# colour); the rest of the core is not built here (clang 14 cannot compile all
-# of it: lambdas capturing structured bindings are C++20 it lacks).
+# The image, CLI and glTF targets need only the core's basics (errors,
+# formats, images, colour): a slice of it, so those build fast. The effect
+# and LUT targets link the whole core without its built-ins.
 add_library(postfx_fuzz_core_slice STATIC
   ${PROJECT_SOURCE_DIR}/core/src/error.cpp
   ${PROJECT_SOURCE_DIR}/core/src/format.cpp
@@ -45,13 +46,20 @@ add_library(postfx_fuzz_gltf STATIC
 target_include_directories(postfx_fuzz_gltf PUBLIC ${PROJECT_SOURCE_DIR}/demo ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(postfx_fuzz_gltf PUBLIC postfx_fuzz_core_slice glm::glm TinyGLTF::TinyGLTF)
 
-foreach(target IN ITEMS image cli_args gltf)
+# Effect files and LUT files: the core's parsers, linker and shader compiler.
+add_library(postfx_fuzz_core_entries STATIC entry_effect.cpp entry_cube.cpp)
+target_include_directories(postfx_fuzz_core_entries PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(postfx_fuzz_core_entries PUBLIC postfx_core_base postfx::core_internal)
+
+foreach(target IN ITEMS image cli_args gltf effect cube)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
 target_link_libraries(fuzz_image PRIVATE postfx_fuzz_support)
 target_link_libraries(fuzz_cli_args PRIVATE postfx_fuzz_support)
 target_link_libraries(fuzz_gltf PRIVATE postfx_fuzz_gltf)
+target_link_libraries(fuzz_effect PRIVATE postfx_fuzz_core_entries)
+target_link_libraries(fuzz_cube PRIVATE postfx_fuzz_core_entries)
 
 # Small seed images, generated (tools/fuzz.sh runs it into the corpus folder).
 add_executable(fuzz_make_seeds make_seeds.cpp)

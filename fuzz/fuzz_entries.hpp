@@ -15,6 +15,13 @@ void imageEntry(const uint8_t* data, size_t size);
 // cli::parseArgs on the bytes split at NUL into up to 64 arguments after "postfx".
 void cliArgsEntry(const uint8_t* data, size_t size);
 
+// parseEffectDescription on the bytes as a .pfx, then linkEffect of what
+// parsed against a copy shader for every pass.
+void effectEntry(const uint8_t* data, size_t size);
+
+// parseCubeLut on the bytes as a .cube, decodePngStrip on them as a PNG strip.
+void cubeEntry(const uint8_t* data, size_t size);
+
 }  // namespace postfx::fuzz
 
 namespace postfx::fuzz {

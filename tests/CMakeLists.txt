@@ -5,6 +5,20 @@ include(GoogleTest)
 add_library(postfx_tolerances STATIC support/tolerances.cpp)
 target_include_directories(postfx_tolerances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 postfx_warnings(postfx_tolerances)
+# docs/testing.md's one bad-input table: the tests that own a kind of bad
+# input write its rows into POSTFX_BAD_INPUTS_DIR (tests/support/
+# bad_input_rows.hpp); each runs once as bad_inputs.<source> (excluded from its
+# binary's discovered tests), and docs.bad_inputs_table joins the rows and
+# compares them with the doc.
+set(POSTFX_BAD_INPUTS_DIR "${CMAKE_CURRENT_BINARY_DIR}/bad_inputs")
+set(POSTFX_BAD_INPUT_SOURCES "")
+function(postfx_bad_input_rows source target filter label)
+  add_test(NAME bad_inputs.${source} COMMAND ${target} --gtest_filter=${filter})
+  set_tests_properties(bad_inputs.${source} PROPERTIES LABELS "${label}" FIXTURES_SETUP bad_input_rows
+                       ENVIRONMENT "POSTFX_BAD_INPUT_ROWS=1;MESA_SHADER_CACHE_DISABLE=true")
+  set(POSTFX_BAD_INPUT_SOURCES ${POSTFX_BAD_INPUT_SOURCES} ${source} PARENT_SCOPE)
+endfunction()
+
 add_executable(postfx_tolerance_table support/tolerance_table_main.cpp)
 target_link_libraries(postfx_tolerance_table PRIVATE postfx_tolerances)
 postfx_warnings(postfx_tolerance_table)
@@ -32,15 +46,21 @@ add_executable(postfx_unit_tests
   support/fault_sequence.cpp
   unit/cube_lut_test.cpp
   unit/file_param_test.cpp
+  unit/fuzz_core_regressions_test.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/entry_effect.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/entry_cube.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(postfx_unit_tests PRIVATE
   POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
   POSTFX_TESTING_DOC="${PROJECT_SOURCE_DIR}/docs/testing.md"
-  POSTFX_README="${PROJECT_SOURCE_DIR}/README.md")
+  POSTFX_README="${PROJECT_SOURCE_DIR}/README.md"
+  POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions"
+  POSTFX_BAD_INPUTS_DIR="${POSTFX_BAD_INPUTS_DIR}")
 postfx_warnings(postfx_unit_tests)
-gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
+gtest_discover_tests(postfx_unit_tests TEST_PREFIX "unit." TEST_FILTER "-BadEffectInputs.*" PROPERTIES LABELS "unit")
+postfx_bad_input_rows(effect postfx_unit_tests "BadEffectInputs.*" unit)
 
 # --- Image files and command-line parsing a user touches: no GPU --------------
 # Also replays every committed fuzz regression input (fuzz/regressions/) through
@@ -51,9 +71,11 @@ add_executable(postfx_support_tests unit/image_io_test.cpp unit/fuzz_regressions
 target_link_libraries(postfx_support_tests PRIVATE postfx::support PkgConfig::STB GTest::gtest_main)
 target_include_directories(postfx_support_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cli)
 target_compile_definitions(postfx_support_tests PRIVATE
-  POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions")
+  POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions"
+  POSTFX_BAD_INPUTS_DIR="${POSTFX_BAD_INPUTS_DIR}")
 postfx_warnings(postfx_support_tests)
-gtest_discover_tests(postfx_support_tests TEST_PREFIX "unit." PROPERTIES LABELS "unit")
+gtest_discover_tests(postfx_support_tests TEST_PREFIX "unit." TEST_FILTER "-ImageFiles.DamagedOrMislabelledFilesAreRefused" PROPERTIES LABELS "unit")
+postfx_bad_input_rows(image postfx_support_tests "ImageFiles.DamagedOrMislabelledFilesAreRefused" unit)
 
 # --- Demo scene side (animation, deformation, cameras, frame builder): no GPU ---
 if(TARGET postfx_demo_scene)
@@ -236,10 +258,13 @@ if(POSTFX_BUILD_TOOLS AND POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
   target_compile_definitions(postfx_cli_tests PRIVATE
     POSTFX_CLI="$<TARGET_FILE:postfx>"
     POSTFX_CLI_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_work"
-    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects")
+    POSTFX_TEST_EFFECTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/effects"
+    POSTFX_BAD_INPUTS_DIR="${POSTFX_BAD_INPUTS_DIR}")
   add_dependencies(postfx_cli_tests postfx)
   postfx_warnings(postfx_cli_tests)
-  gtest_discover_tests(postfx_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS "cli")
+  gtest_discover_tests(postfx_cli_tests TEST_PREFIX "cli." TEST_FILTER "-CliTest.BadInputsAreRefusedWithOneLine"
+                       PROPERTIES LABELS "cli")
+  postfx_bad_input_rows(cli postfx_cli_tests "CliTest.BadInputsAreRefusedWithOneLine" cli)
 endif()
 
 # --- Steady state: a counting operator new, so its own binary ----------------
@@ -297,7 +322,19 @@ if(TARGET postfx_demo_scene)
   target_link_libraries(postfx_demo_scene_tests PRIVATE postfx_demo_scene GTest::gtest_main)
   target_compile_definitions(postfx_demo_scene_tests PRIVATE
     POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions"
-    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
+    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf"
+    POSTFX_BAD_INPUTS_DIR="${POSTFX_BAD_INPUTS_DIR}")
+  target_include_directories(postfx_demo_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   postfx_warnings(postfx_demo_scene_tests)
-  gtest_discover_tests(postfx_demo_scene_tests TEST_PREFIX "demo." PROPERTIES LABELS "unit")
+  gtest_discover_tests(postfx_demo_scene_tests TEST_PREFIX "demo." TEST_FILTER "-GltfLoaderErrors.*" PROPERTIES LABELS "unit")
+  postfx_bad_input_rows(gltf postfx_demo_scene_tests "GltfLoaderErrors.*" unit)
+endif()
+
+# The joined bad-input table (above): every source must have run.
+list(LENGTH POSTFX_BAD_INPUT_SOURCES postfx_bad_input_source_count)
+if(postfx_bad_input_source_count EQUAL 4)
+  add_test(NAME docs.bad_inputs_table
+    COMMAND ${CMAKE_COMMAND} -DROWS_DIR=${POSTFX_BAD_INPUTS_DIR} "-DSOURCES=cli|image|effect|gltf"
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/testing.md -P ${CMAKE_CURRENT_SOURCE_DIR}/support/bad_inputs_table.cmake)
+  set_tests_properties(docs.bad_inputs_table PROPERTIES LABELS "unit" FIXTURES_REQUIRED bad_input_rows)
 endif()

@@ -5,6 +5,7 @@
 # once fixed, commit it under fuzz/regressions/<target>/ (the normal unit tests
 # replay that folder).
 #   tools/fuzz.sh [SECONDS_PER_TARGET]     (default 20; env POSTFX_FUZZ_BUILD_DIR)
+# The README's test command (tools/test.sh) runs it with 30 s per target.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${POSTFX_FUZZ_BUILD_DIR:-$root/build-fuzz}
@@ -16,22 +17,25 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$cxx" "${launcher[@]}" \
   -DPOSTFX_BUILD_FUZZERS=ON -DPOSTFX_BUILD_TESTS=OFF -DPOSTFX_BUILD_TOOLS=OFF -DPOSTFX_BUILD_GL=OFF \
   -DPOSTFX_BUILD_VULKAN=OFF >/dev/null
-ninja -C "$build" -j"${POSTFX_FUZZ_JOBS:-2}" fuzz_image fuzz_cli_args fuzz_gltf fuzz_make_seeds fuzz_scene_gen
+targets=(image cli_args gltf effect cube)
+ninja -C "$build" -j"${POSTFX_FUZZ_JOBS:-2}" "${targets[@]/#/fuzz_}" fuzz_make_seeds fuzz_scene_gen
 
-# Seed corpora: generated images and argument lists, the demo's scene, every
-# committed regression input. libFuzzer adds what it finds to a copy.
+# Seed corpora: generated images, argument lists and LUT files, the demo's
+# scene, every effect file in the repository, every committed regression
+# input. libFuzzer adds what it finds to a copy.
 seeds=$build/seeds
-rm -rf "$seeds" && mkdir -p "$seeds/gltf"
+rm -rf "$seeds" && mkdir -p "$seeds/gltf" "$seeds/effect"
 "$build/fuzz/fuzz_make_seeds" "$seeds"
 ( cd "$seeds/gltf" && "$build/fuzz/fuzz_scene_gen" . >/dev/null )
-for t in image cli_args gltf; do
+for f in "$root"/shaders_src/effects/*.pfx "$root"/tests/effects/*.pfx; do cp "$f" "$seeds/effect/"; done
+for t in "${targets[@]}"; do
   if [ -d "$root/fuzz/regressions/$t" ]; then
     find "$root/fuzz/regressions/$t" -type f ! -name README.md -exec cp {} "$seeds/$t/" \;
   fi
 done
 
 status=0
-for t in image cli_args gltf; do
+for t in "${targets[@]}"; do
   work=$build/run/$t
   rm -rf "$work" && mkdir -p "$work/corpus" "$build/findings/$t"
   cp "$seeds/$t"/* "$work/corpus/"

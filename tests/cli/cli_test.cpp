@@ -14,6 +14,7 @@
 #include "postfx/support/image_io.hpp"
 #include "postfx/support/test_images.hpp"
 #include "reference/reference_effects.hpp"
+#include "support/bad_input_rows.hpp"
 #include "support/compare.hpp"
 #include "support/tolerances.hpp"
 
@@ -258,8 +259,8 @@ TEST(CliErrors, UnavailableBackendIsAnErrorNotACrash) {
 }
 
 // --- Bad inputs a user hands the tool: each was a silent wrong success --------
-// (exit 0 with garbage, a truncated file or a destroyed input). The table this
-// prints (also written to cli_work/bad_inputs.md) is docs/testing.md's.
+// (exit 0 with garbage, a truncated file or a destroyed input). Its rows go
+// into docs/testing.md's bad-input table (tests/support/bad_input_rows.hpp).
 
 std::vector<uint8_t> fileBytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -311,7 +312,7 @@ TEST_F(CliTest, BadInputsAreRefusedWithOneLine) {
       {"JPEG named .png", "apply --effect sepia " + d + "/photo.png " + d + "/o.png", 1, "the content is a JPEG"},
       {"OUT on a full disk (/dev/full)", "apply --effect sepia " + input_ + " " + d + "/full.png", 1, "No space left on device"},
   };
-  std::string table = "| Case | Exit | Message |\n|---|---|---|\n";
+  std::vector<BadInputRow> rows;
   for (const BadInput& c : cases) {
     SCOPED_TRACE(c.what);
     const std::vector<uint8_t> before = fileBytes(input_);
@@ -321,12 +322,12 @@ TEST_F(CliTest, BadInputsAreRefusedWithOneLine) {
     std::string first = r.output.substr(0, r.output.find('\n'));
     for (const std::string& path : {d + "/../" + dir_.filename().string(), d})  // shorter paths in the table
       for (size_t at; (at = first.find(path)) != std::string::npos;) first.replace(at, path.size(), "DIR");
-    table += "| " + c.what + " | " + std::to_string(r.exitCode) + " | `" + first + "` |\n";
+    std::cout << "  " << c.what << ": exit " << r.exitCode << ": " << first << "\n";
+    rows.push_back({"CLI", c.what, "exit " + std::to_string(c.exitCode), first});
   }
   EXPECT_FALSE(fs::exists(dir_ / "o.png")) << "a refused run wrote an output";
   EXPECT_TRUE(fs::is_character_file("/dev/full"));
-  std::ofstream(fs::path(POSTFX_CLI_WORK_DIR) / "bad_inputs.md") << table;
-  std::cout << table;
+  EXPECT_TRUE(writeBadInputRows("cli", rows));
 }
 
 // A write that fails half-way (here: the file-size limit, with SIGXFSZ

@@ -1,6 +1,9 @@
 // Broken glTF files: each gives its error code and a message that starts with
-// the file and names the offending object and index; none crashes.
+// the file and names the offending object and index; none crashes. Run as one
+// process with POSTFX_BAD_INPUT_ROWS=1 (the ctest bad_inputs.gltf), the cases'
+// rows go into docs/testing.md's bad-input table (tests/support/bad_input_rows.hpp).
 #include "gltf_test_builder.hpp"
+#include "support/bad_input_rows.hpp"
 
 #include "scene/gltf_loader.hpp"
 
@@ -8,7 +11,10 @@
 
 #include <filesystem>
 #include <iostream>
+#include <cctype>
+#include <cstdlib>
 #include <limits>
+#include <map>
 
 namespace postfx::demo {
 namespace {
@@ -18,6 +24,36 @@ using test::kFloat, test::kUByte, test::kUShort;
 using Form = GltfBuilder::Form;
 using nlohmann::json;
 
+std::vector<postfx::testing::BadInputRow>& tableRows() {
+  static std::vector<postfx::testing::BadInputRow> rows;
+  return rows;
+}
+
+// "BadSparseAccessors" -> "bad sparse accessors", numbered from its second case.
+std::string caseName() {
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::string words;
+  for (char c : test) {
+    if (std::isupper(static_cast<unsigned char>(c)) && !words.empty()) words += ' ';
+    words += char(std::tolower(static_cast<unsigned char>(c)));
+  }
+  static std::map<std::string, int> seen;
+  const int n = ++seen[test];
+  return n == 1 ? words : words + " (" + std::to_string(n) + ")";
+}
+
+// Writes the rows once every test of the process has run, when asked to.
+class BadInputRowsWriter : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    const char* want = std::getenv("POSTFX_BAD_INPUT_ROWS");
+    if (want && std::string(want) == "1") {
+      EXPECT_TRUE(postfx::testing::writeBadInputRows("gltf", tableRows()));
+    }
+  }
+};
+[[maybe_unused]] ::testing::Environment* const kRowsWriter = ::testing::AddGlobalTestEnvironment(new BadInputRowsWriter);
+
 void expectFailure(const std::string& path, ErrorCode code, const std::string& where) {
   auto r = loadGltf(path);
   ASSERT_FALSE(r.ok()) << path << " loaded";
@@ -26,6 +62,10 @@ void expectFailure(const std::string& path, ErrorCode code, const std::string& w
   EXPECT_EQ(r.error().code, code) << msg;
   EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << "message does not start with the file: " << msg;
   EXPECT_NE(msg.find(where), std::string::npos) << "message does not name '" << where << "': " << msg;
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = (std::filesystem::temp_directory_path() / "postfx_gltf_tests" /
+                           (std::string(info->test_suite_name()) + "." + info->name())).string();
+  tableRows().push_back({"glTF file", caseName(), toString(code), postfx::testing::replaceAll(msg, dir, "DIR")});
 }
 
 void expectFailure(const GltfBuilder& b, ErrorCode code, const std::string& where, Form form = Form::DataUri) {

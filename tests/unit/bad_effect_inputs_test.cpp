@@ -1,11 +1,8 @@
 // Bad effect files and parameter values, as a hostile or careless user writes
 // them, each loaded through the registry (or set on a chain on the null
-// device) and expected to give one error of the stated code. The table of
-// case, code and message is docs/testing.md's "Bad effect files and
-// parameters" (between <!-- bad-effect-inputs:begin/end -->); this test fails
-// when the doc and what the library says differ, and rewrites the doc's block
-// when run with POSTFX_WRITE_DOCS=1:
-//   POSTFX_WRITE_DOCS=1 build/tests/postfx_unit_tests --gtest_filter='BadEffectInputs.*'
+// device) and expected to give one error of the stated code. Its rows (case,
+// code, message) go into docs/testing.md's bad-input table
+// (tests/support/bad_input_rows.hpp says how that table is made and checked).
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -21,6 +18,7 @@
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
 #include "postfx/registry.hpp"
+#include "support/bad_input_rows.hpp"
 #include "unit/effect_file_text.hpp"
 
 using namespace postfx;
@@ -38,6 +36,7 @@ std::string effect(const std::string& name, const std::string& params, const std
 }
 
 struct Case {
+  std::string kind;  // "effect file" or "parameter"
   std::string what;
   ErrorCode code;
   // Writes what it needs into `dir` and returns the error the library gave.
@@ -48,7 +47,7 @@ void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::i
 
 // A case that writes `files` ("name" → text, into the folder) and loads `load`.
 Case loading(std::string what, ErrorCode code, std::vector<std::pair<std::string, std::string>> files, std::string load) {
-  return {std::move(what), code, [files = std::move(files), load = std::move(load)](const fs::path& dir, Registry& r) {
+  return {"effect file", std::move(what), code, [files = std::move(files), load = std::move(load)](const fs::path& dir, Registry& r) {
             for (const auto& [name, text] : files) write(dir / name, text);
             auto def = r.load(load);
             return def.ok() ? Error{} : def.error();
@@ -57,7 +56,7 @@ Case loading(std::string what, ErrorCode code, std::vector<std::pair<std::string
 
 // A case that inserts built-in `effect` on the null device and sets `name`.
 Case setting(std::string what, ErrorCode code, std::string effectName, std::string name, ParamValue value) {
-  return {std::move(what), code, [=](const fs::path&, Registry& r) {
+  return {"parameter", std::move(what), code, [=](const fs::path&, Registry& r) {
             NullDevice device;
             Chain chain(device, r);
             auto h = chain.insert(effectName);
@@ -119,28 +118,28 @@ std::vector<Case> cases() {
               "a"),
       loading("a shader that does not exist", ErrorCode::FileNotFound, {{"a.pfx", effect("a", "", pass("none.hlsl"))}}, "a"),
       loading("a shader by absolute path", ErrorCode::FileNotFound, {{"a.pfx", effect("a", "", pass("/etc/secret.hlsl"))}}, "a"),
-      {"a shader up and out with ..", ErrorCode::FileNotFound,
+      {"effect file", "a shader up and out with ..", ErrorCode::FileNotFound,
        [](const fs::path& dir, Registry& r) {
          write(dir.parent_path() / ("outside_" + dir.filename().string() + ".hlsl"), kCopy);
          write(dir / "a.pfx", effect("a", "", pass("../outside_" + dir.filename().string() + ".hlsl")));
          auto d = r.load("a");
          return d.ok() ? Error{} : d.error();
        }},
-      {"a shader that is a link to /dev/zero", ErrorCode::FileNotFound,
+      {"effect file", "a shader that is a link to /dev/zero", ErrorCode::FileNotFound,
        [](const fs::path& dir, Registry& r) {
          fs::create_symlink("/dev/zero", dir / "z.hlsl");
          write(dir / "a.pfx", effect("a", "", pass("z.hlsl")));
          auto d = r.load("a");
          return d.ok() ? Error{} : d.error();
        }},
-      {"a shader that is a FIFO", ErrorCode::FileNotFound,
+      {"effect file", "a shader that is a FIFO", ErrorCode::FileNotFound,
        [](const fs::path& dir, Registry& r) {
          ::mkfifo((dir / "f.hlsl").c_str(), 0600);
          write(dir / "a.pfx", effect("a", "", pass("f.hlsl")));
          auto d = r.load("a");
          return d.ok() ? Error{} : d.error();
        }},
-      {"effect files in a symlink loop", ErrorCode::FileNotFound,
+      {"effect file", "effect files in a symlink loop", ErrorCode::FileNotFound,
        [](const fs::path& dir, Registry& r) {
          fs::create_symlink("b.pfx", dir / "a.pfx");
          fs::create_symlink("a.pfx", dir / "b.pfx");
@@ -163,7 +162,7 @@ std::vector<Case> cases() {
               {{"a.pfx", effect("a", "", pass("c.hlsl"))}, {"c.hlsl", "#include \"x.hlsli\"\n" + kCopy},
                {"x.hlsli", "#include \"y.hlsli\"\n"}, {"y.hlsli", "#include \"x.hlsli\"\n"}},
               "a"),
-      {"an include that leaves the folder", ErrorCode::CompileError,
+      {"effect file", "an include that leaves the folder", ErrorCode::CompileError,
        [](const fs::path& dir, Registry& r) {
          write(dir.parent_path() / ("outside_" + dir.filename().string() + ".hlsli"), "// not the effect's\n");
          write(dir / "a.pfx", effect("a", "", pass("c.hlsl")));
@@ -205,11 +204,11 @@ std::vector<Case> cases() {
   return out;
 }
 
-// The doc's rows: the message with the test folder written as DIR.
-std::string tableRows() {
-  std::ostringstream rows;
-  rows << "| Case | Error | Message |\n|---|---|---|\n";
+}  // namespace
+
+TEST(BadEffectInputs, EachGetsItsError) {
   const fs::path root = fs::temp_directory_path() / ("postfx_bad_inputs_" + std::to_string(::getpid()));
+  std::vector<postfx::testing::BadInputRow> rows;
   size_t n = 0;
   for (const Case& c : cases()) {
     const fs::path dir = root / std::to_string(n++);
@@ -220,41 +219,12 @@ std::string tableRows() {
     const Error e = c.run(dir, registry);
     EXPECT_EQ(e.code, c.code) << c.what << ": " << (e.message.empty() ? "accepted" : e.describe());
     EXPECT_FALSE(e.message.empty()) << c.what << " was accepted";
-    std::string message = e.describe();
-    for (size_t at; (at = message.find(dir.string())) != std::string::npos;) message.replace(at, dir.string().size(), "DIR");
-    for (size_t at; (at = message.find(root.string())) != std::string::npos;) message.replace(at, root.string().size(), "ROOT");
-    for (size_t at; (at = message.find('|')) != std::string::npos;) message.replace(at, 1, "\\|");
-    for (size_t at; (at = message.find('\n')) != std::string::npos;) message.replace(at, 1, " ");
-    if (message.size() > 300) message = message.substr(0, 297) + "...";
-    rows << "| " << c.what << " | " << toString(c.code) << " | `" << message << "` |\n";
+    // The test's folders as DIR and ROOT, so the table does not change between runs.
+    using postfx::testing::replaceAll;
+    const std::string message = replaceAll(replaceAll(e.describe(), dir.string(), "DIR"), root.string(), "ROOT");
+    std::cout << "  " << c.what << ": " << message << "\n";
+    rows.push_back({c.kind, c.what, toString(c.code), message});
   }
   fs::remove_all(root);
-  return rows.str();
-}
-
-}  // namespace
-
-TEST(BadEffectInputs, EachGetsItsErrorAndTheDocShowsIt) {
-  const std::string rows = tableRows();
-  std::cout << rows;
-  const fs::path doc = POSTFX_TESTING_DOC;
-  std::ifstream in(doc, std::ios::binary);
-  ASSERT_TRUE(in) << doc;
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  const std::string begin = "<!-- bad-effect-inputs:begin -->\n", end = "<!-- bad-effect-inputs:end -->";
-  const size_t b = s.find(begin), e = s.find(end);
-  ASSERT_TRUE(b != std::string::npos && e != std::string::npos && b < e) << doc << " has no " << begin;
-  const std::string inDoc = s.substr(b + begin.size(), e - b - begin.size());
-  if (inDoc == rows) return;
-  const char* writeDocs = std::getenv("POSTFX_WRITE_DOCS");
-  if (writeDocs && std::string(writeDocs) == "1") {
-    s.replace(b + begin.size(), e - b - begin.size(), rows);
-    std::ofstream(doc, std::ios::binary | std::ios::trunc) << s;
-    std::cout << "  rewrote the table in " << doc << "\n";
-    return;
-  }
-  ADD_FAILURE() << doc << "'s bad-effect-inputs table differs from what the library says; rerun with "
-                << "POSTFX_WRITE_DOCS=1 build/tests/postfx_unit_tests --gtest_filter='BadEffectInputs.*'";
+  EXPECT_TRUE(postfx::testing::writeBadInputRows("effect", rows));
 }

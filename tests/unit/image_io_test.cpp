@@ -10,11 +10,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 
 #include "postfx/color.hpp"
 #include "postfx/support/image_io.hpp"
 #include "postfx/support/test_images.hpp"
+#include "support/bad_input_rows.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -43,11 +45,20 @@ size_t headerEnd(const std::vector<uint8_t>& hdr) {
   return text.find("+X ") + text.substr(text.find("+X ")).find('\n') + 1;
 }
 
-void expectRefused(const Result<Image>& r, const std::string& name, const std::string& needle) {
-  ASSERT_FALSE(r.ok()) << name << " was decoded into a " << r->width << "x" << r->height << " image";
-  std::cout << "  " << r.error().describe() << "\n";
-  EXPECT_NE(r.error().message.find(name), std::string::npos) << r.error().message;
-  EXPECT_NE(r.error().message.find(needle), std::string::npos) << r.error().message;
+// One damaged or mislabelled file: refused with an error naming the file
+// and containing `needle` (where it broke, or what it really is).
+struct BadFile {
+  std::string what;    // the case, in docs/testing.md's bad-input table
+  std::string name;    // the file name the error must give
+  std::string needle;
+  ErrorCode code;              // the error asked for
+  std::function<Error()> run;  // the error postfx gave; message empty when it accepted
+};
+
+Error decodeError(const std::vector<uint8_t>& bytes, const std::string& name) {
+  auto r = support::decodeImage(bytes, name);
+  if (r.ok()) return makeError(ErrorCode::InvalidArgument, "");  // accepted: the test fails on the empty message
+  return r.error();
 }
 
 TEST(ImageFiles, HdrWrittenByStbStillLoadsExactly) {
@@ -66,40 +77,75 @@ TEST(ImageFiles, HdrWrittenByStbStillLoadsExactly) {
   }
 }
 
-TEST(ImageFiles, HdrWithValidHeaderAndRandomDataIsRefused) {
-  auto bytes = stbHdrBytes(64, 16);
-  std::mt19937 rng(12);
-  for (size_t i = headerEnd(bytes); i < bytes.size(); ++i) bytes[i] = uint8_t(rng());
-  expectRefused(support::decodeImage(bytes, "random.hdr"), "random.hdr", "row 0");
-}
-
-TEST(ImageFiles, TruncatedHdrIsRefusedNamingTheRow) {
-  auto bytes = stbHdrBytes(64, 128);
-  bytes.resize(headerEnd(bytes) + (bytes.size() - headerEnd(bytes)) * 6 / 10);
-  expectRefused(support::decodeImage(bytes, "cut.hdr"), "cut.hdr", "truncated");
-  bytes.resize(headerEnd(bytes) + 10);  // too short to pay for its size: refused before allocating
-  expectRefused(support::decodeImage(bytes, "short.hdr"), "short.hdr", "truncated");
-}
-
-TEST(ImageFiles, HdrWithTrailingBytesIsRefused) {
-  auto bytes = stbHdrBytes(16, 4);
-  bytes.insert(bytes.end(), {1, 2, 3});
-  expectRefused(support::decodeImage(bytes, "long.hdr"), "long.hdr", "3 byte(s) after the last scanline");
-}
-
-TEST(ImageFiles, ContentDecidesAndMustMatchTheExtension) {
+std::vector<uint8_t> jpegBytes() {
   std::vector<uint8_t> jpeg;
   const Image src = encode(support::gradient(8, 8), Format::RGBA8_SRGB);
   stbi_write_jpg_to_func([](void* c, void* d, int n) {
     auto* v = static_cast<std::vector<uint8_t>*>(c);
     v->insert(v->end(), static_cast<uint8_t*>(d), static_cast<uint8_t*>(d) + n);
   }, &jpeg, 8, 8, 4, src.bytes.data(), 90);
-  expectRefused(support::decodeImage(jpeg, "photo.png"), "photo.png", "JPEG");
-  const fs::path png = workDir() / "real.png";
-  ASSERT_TRUE(support::savePng(png.string(), src).ok());
-  expectRefused(support::decodeImage(readAll(png), "real.hdr"), "real.hdr", "is a PNG");
-  expectRefused(support::decodeImage(stbHdrBytes(8, 2), "light.png"), "light.png", "Radiance");
-  expectRefused(support::decodeImage({}, "empty.png"), "empty.png", "empty");
+  return jpeg;
+}
+
+std::vector<BadFile> badFiles() {
+  std::vector<BadFile> out;
+  out.push_back({".hdr, valid header, random data", "random.hdr", "row 0", ErrorCode::ParseError, [] {
+                   auto bytes = stbHdrBytes(64, 16);
+                   std::mt19937 rng(12);
+                   for (size_t i = headerEnd(bytes); i < bytes.size(); ++i) bytes[i] = uint8_t(rng());
+                   return decodeError(bytes, "random.hdr");
+                 }});
+  out.push_back({".hdr cut at 60 %", "cut.hdr", "truncated", ErrorCode::ParseError, [] {
+                   auto bytes = stbHdrBytes(64, 128);
+                   bytes.resize(headerEnd(bytes) + (bytes.size() - headerEnd(bytes)) * 6 / 10);
+                   return decodeError(bytes, "cut.hdr");
+                 }});
+  out.push_back({".hdr too short for its size (refused before allocating)", "short.hdr", "truncated", ErrorCode::ParseError, [] {
+                   auto bytes = stbHdrBytes(64, 128);
+                   bytes.resize(headerEnd(bytes) + 10);
+                   return decodeError(bytes, "short.hdr");
+                 }});
+  out.push_back({".hdr with trailing bytes", "long.hdr", "3 byte(s) after the last scanline", ErrorCode::ParseError, [] {
+                   auto bytes = stbHdrBytes(16, 4);
+                   bytes.insert(bytes.end(), {1, 2, 3});
+                   return decodeError(bytes, "long.hdr");
+                 }});
+  out.push_back({"JPEG named .png", "photo.png", "JPEG", ErrorCode::ParseError, [] { return decodeError(jpegBytes(), "photo.png"); }});
+  out.push_back({"PNG named .hdr", "real.hdr", "is a PNG", ErrorCode::ParseError, [] {
+                   const fs::path png = workDir() / "real.png";
+                   EXPECT_TRUE(support::savePng(png.string(), encode(support::gradient(8, 8), Format::RGBA8_SRGB)).ok());
+                   return decodeError(readAll(png), "real.hdr");
+                 }});
+  out.push_back({"Radiance file named .png", "light.png", "Radiance", ErrorCode::ParseError, [] { return decodeError(stbHdrBytes(8, 2), "light.png"); }});
+  out.push_back({"empty .png", "empty.png", "empty", ErrorCode::ParseError, [] { return decodeError({}, "empty.png"); }});
+  out.push_back({"PNG header, then nothing", "stub.png", "stub.png", ErrorCode::ParseError, [] {
+                   const std::vector<uint8_t> sig = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+                   return decodeError(sig, "stub.png");
+                 }});
+  out.push_back({"saving to a link to /dev/full", "full.png", "No space left on device", ErrorCode::InvalidArgument, [] {
+                   const fs::path link = workDir() / "full.png";
+                   fs::remove(link);
+                   fs::create_symlink("/dev/full", link);
+                   auto s = support::savePng(link.string(), encode(support::gradient(8, 8), Format::RGBA8_SRGB));
+                   EXPECT_TRUE(fs::is_character_file("/dev/full")) << "the device was replaced";
+                   return s.ok() ? makeError(ErrorCode::InvalidArgument, "") : s.error();
+                 }});
+  return out;
+}
+
+TEST(ImageFiles, DamagedOrMislabelledFilesAreRefused) {
+  std::vector<BadInputRow> rows;
+  for (const BadFile& c : badFiles()) {
+    SCOPED_TRACE(c.what);
+    const Error e = c.run();
+    ASSERT_FALSE(e.message.empty()) << c.what << ": accepted";
+    std::cout << "  " << c.what << ": " << e.describe() << "\n";
+    EXPECT_NE(e.message.find(c.name), std::string::npos) << e.message;
+    EXPECT_NE(e.message.find(c.needle), std::string::npos) << e.message;
+    EXPECT_EQ(e.code, c.code) << e.describe();
+    rows.push_back({"image file", c.what, toString(c.code), replaceAll(e.describe(), workDir().string(), "DIR")});
+  }
+  EXPECT_TRUE(writeBadInputRows("image", rows));
 }
 
 TEST(ImageFiles, SixteenBitPngKeepsItsPrecision) {
@@ -126,17 +172,6 @@ TEST(ImageFiles, SixteenBitPngKeepsItsPrecision) {
   auto unorm = support::loadImage(p.string(), false);
   ASSERT_TRUE(unorm.ok());
   EXPECT_NEAR(decode(*unorm).rgba[0], code / 65535.0, 1e-7);
-}
-
-TEST(ImageFiles, WriteToAFullDeviceFailsClearly) {
-  const fs::path link = workDir() / "full.png";
-  fs::remove(link);
-  fs::create_symlink("/dev/full", link);
-  auto s = support::savePng(link.string(), encode(support::gradient(8, 8), Format::RGBA8_SRGB));
-  ASSERT_FALSE(s.ok()) << "a write to /dev/full reported success";
-  std::cout << "  " << s.error().describe() << "\n";
-  EXPECT_NE(s.error().message.find("No space left on device"), std::string::npos);
-  EXPECT_TRUE(fs::is_character_file("/dev/full")) << "the device was replaced";
 }
 
 TEST(ImageFiles, WritesLeaveNoTemporaryFiles) {

@@ -144,7 +144,7 @@ Result<std::unique_ptr<EffectInstance>> Chain::instantiate(std::shared_ptr<const
   const EffectDescription& d = inst->def->desc;
   for (const auto& p : d.params) inst->values.push_back(p.defaultValue), inst->paths.push_back(p.defaultPath);
   for (const auto& [name, value] : params) {
-    auto it = std::find_if(d.params.begin(), d.params.end(), [&](const ParamDesc& p) { return p.name == name; });
+    auto it = std::find_if(d.params.begin(), d.params.end(), [&name = name](const ParamDesc& p) { return p.name == name; });
     if (it == d.params.end())
       return makeError(ErrorCode::UnknownParameter, "effect '" + d.name + "' has no parameter '" + name + "'");
     auto c = checkParam(*it, value);

@@ -35,7 +35,7 @@ Status parseDefineRules(const json& value, const std::string& pointer, const Eff
     const std::string at = pointer + "/" + name;
     if (!std::regex_match(name, macro) || name.rfind("PFX_", 0) == 0)
       return error(at, "define '" + name + "': macro names are upper case ([A-Z][A-Z0-9_]*) and do not start with PFX_");
-    if (std::any_of(rules.begin(), rules.end(), [&](const DefineRule& r) { return r.name == name; }))
+    if (std::any_of(rules.begin(), rules.end(), [&name = name](const DefineRule& r) { return r.name == name; }))
       return error(at, "define '" + name + "' is already given (by the effect or this pass)");
     DefineRule rule;
     rule.name = name;

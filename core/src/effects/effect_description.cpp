@@ -158,7 +158,7 @@ class Parser {
     std::vector<IdentityCondition> out;
     for (const auto& [key, value] : iw.items()) {
       const std::string ip = pointer + "/" + key;
-      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& d) { return d.name == key; });
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&key = key](const ParamDesc& d) { return d.name == key; });
       if (it == e.params.end()) return error(ip, "the condition names '" + key + "', which is not a parameter");
       IdentityCondition c;
       c.param = key;
