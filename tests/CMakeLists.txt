@@ -275,6 +275,16 @@ if(TARGET postfx_demo_app)
   endforeach()
 endif()
 
+# --- Side by side with vkBasalt (tools/vs_vkbasalt.sh; docs/vs-vkbasalt.md) ----
+# The image side of the comparison: Xvfb screen dumps, the matched parameters,
+# the CPU references and the models of vkBasalt's variants, PSNR, strips.
+add_executable(postfx_vs_vkbasalt vkbasalt/vs_vkbasalt_main.cpp vkbasalt/xwd_image.cpp vkbasalt/vkbasalt_models.cpp
+               reference/reference_lens.cpp reference/reference_fxaa.cpp reference/reference_lut.cpp
+               reference/reference_color.cpp)
+target_include_directories(postfx_vs_vkbasalt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(postfx_vs_vkbasalt PRIVATE postfx::core postfx::support)
+postfx_warnings(postfx_vs_vkbasalt)
+
 # --- The demo's bundled scene (no GPU) -----------------------------------------
 if(TARGET postfx_demo_scene)
   add_executable(postfx_demo_scene_gen_tests demo/scene_gen_test.cpp)

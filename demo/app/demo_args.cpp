@@ -10,6 +10,7 @@ const char* demoUsage() {
          "                   [--frames N] [--out DIR] [--dump-buffers] [--size WxH] [--fps N] [--start T]\n"
          "                   [--effect NAME[:key=value...]]... [--preset FILE] [--effects-dir DIR]...\n"
          "                   [--shading lit|cel] [--still-scene] [--still-camera] [--validation]\n"
+         "                   [--frame-times] [--hold-file PATH]\n"
          "Renders a glTF scene (default: the bundled one) with only the scene buffers the chain reads,\n"
          "applies the chain, and writes frames + a contact sheet (--headless) or shows them in a window\n"
          "(keys: 1-9 toggle effect, Tab select, +/- its first parameter, C cel/lit, Space pause, Esc quit).\n";
@@ -102,6 +103,13 @@ Result<DemoArgs> parseDemoArgs(int argc, char** argv) {
       a.stillScene = true;
     } else if (arg == "--still-camera") {
       a.stillCamera = true;
+    } else if (arg == "--frame-times") {
+      a.frameTimes = true;
+    } else if (arg == "--hold-file") {
+      auto v = value("PATH");
+      if (!v) return v.error();
+      if (v->empty()) return argError("--hold-file: expected a path");
+      a.holdFile = *v;
     } else if (arg == "--validation") {
       a.validation = true;
     } else {
@@ -109,6 +117,9 @@ Result<DemoArgs> parseDemoArgs(int argc, char** argv) {
     }
   }
   if (a.headless && a.frames == 0) a.frames = 8;
+  if (a.headless && (a.frameTimes || !a.holdFile.empty()))
+    return argError(std::string(a.frameTimes ? "--frame-times" : "--hold-file") + " needs a window (not --headless)");
+  if (!a.holdFile.empty() && a.frames == 0) return argError("--hold-file needs --frames N (the frame to hold)");
   return a;
 }
 

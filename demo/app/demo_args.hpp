@@ -27,6 +27,9 @@ struct DemoArgs {
   Shading shading = Shading::Lit;      // --shading lit|cel
   bool stillScene = false;             // --still-scene: animations frozen at t = 0
   bool stillCamera = false;            // --still-camera: camera frozen at t = 0
+  bool frameTimes = false;             // --frame-times: windowed, one line per frame with its time
+  std::string holdFile;                // --hold-file PATH: windowed, after the last frame write PATH and
+                                       // keep the window (the last frame on screen) until PATH is removed
   bool validation = false;             // --validation: Vulkan validation layer / GL KHR_debug;
                                        // any message makes the run fail (exit 1)
   bool help = false;

@@ -2,7 +2,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "app/demo_runs.hpp"
 #include "app/demo_session.hpp"
@@ -71,6 +74,29 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
   }
 }
 
+// --hold-file: the last frame stays on screen (nothing more is rendered or
+// presented) while PATH exists, so that another process can capture what
+// reached the window system; removing PATH ends the run. A hold is bounded
+// (120 s) so a capture tool that died cannot leave the demo running.
+int holdLastFrame(GLFWwindow* window, const std::string& path) {
+  {
+    std::ofstream marker(path);
+    marker << "postfx-demo: holding the last frame; remove this file to end\n";
+    if (!marker) return fail("--hold-file '" + path + "': cannot be written");
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  std::error_code ec;
+  while (std::filesystem::exists(path, ec) && !glfwWindowShouldClose(window)) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      std::filesystem::remove(path, ec);
+      return fail("--hold-file '" + path + "': still there after 120 s; ending the hold");
+    }
+    glfwPollEvents();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int runWindowed(const DemoArgs& args) {
@@ -118,8 +144,10 @@ int runWindowed(const DemoArgs& args) {
     const auto t0 = std::chrono::steady_clock::now();
     auto result = (*session)->frame(time, controls.paused ? 0.0 : dt);
     if (!result) return fail(result.error().describe());
-    msSum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    msSum += ms;
     if (!controls.paused) time += dt;
+    if (args.frameTimes) std::printf("postfx-demo: frame %u %.4f ms\n", frames, ms);
     if (++frames % 30 == 0 || frames == args.frames) {
       std::printf("postfx-demo: %u frames, %.2f ms/frame (scene + chain + present), %u draw(s)\n", frames,
                   msSum / 30.0, (*backend)->stats().drawCalls);
@@ -131,6 +159,9 @@ int runWindowed(const DemoArgs& args) {
     const auto messages = (*backend)->debugMessages();
     for (const auto& m : messages) std::cerr << "postfx-demo: validation: " << m << "\n";
     if (!messages.empty()) return 1;
+  }
+  if (!args.holdFile.empty()) {
+    if (int rc = holdLastFrame(window, args.holdFile); rc != 0) return rc;
   }
   std::cout << "postfx-demo: windowed run ended after " << frames << " frame(s)\n";
   return 0;
