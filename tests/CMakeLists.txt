@@ -284,6 +284,17 @@ add_executable(postfx_vs_vkbasalt vkbasalt/vs_vkbasalt_main.cpp vkbasalt/xwd_ima
 target_include_directories(postfx_vs_vkbasalt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(postfx_vs_vkbasalt PRIVATE postfx::core postfx::support)
 postfx_warnings(postfx_vs_vkbasalt)
+# The bounded form (20 timed frames a run, ~1 minute): fails where an effect
+# expected to match (lut) differs beyond its bound, where vkBasalt differs from
+# the model of its variant beyond the bounds in run_vs_vkbasalt.sh, or where a
+# capture fails. Only with vkBasalt installed (tools/setup.sh installs it).
+if(TARGET postfx-demo AND TARGET postfx AND EXISTS /usr/share/vulkan/implicit_layer.d/vkBasalt.json)
+  add_test(NAME vkbasalt.side_by_side
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/vkbasalt/run_vs_vkbasalt.sh $<TARGET_FILE:postfx-demo>
+            $<TARGET_FILE:postfx_vs_vkbasalt> $<TARGET_FILE:postfx> ${CMAKE_CURRENT_BINARY_DIR}/vs_vkbasalt_check
+            --frames 20 --check)
+  set_tests_properties(vkbasalt.side_by_side PROPERTIES LABELS "vkbasalt" TIMEOUT 300)
+endif()
 
 # --- The demo's bundled scene (no GPU) -----------------------------------------
 if(TARGET postfx_demo_scene)

@@ -9,7 +9,8 @@
 //                                    the CPU reference in postfx's convention, or the model of
 //                                    vkBasalt's variant, applied to the captured untouched frame
 //                                    (exit 3: not modelled)
-//   compare A.png B.png              "PSNR MAX" over R, G, B in 8-bit codes (PSNR "inf" if equal)
+//   compare A.png B.png              "PSNR MAX OVER2" over R, G, B in 8-bit codes (PSNR "inf" if
+//                                    equal; OVER2: the percentage of values more than 2 codes apart)
 //   strip OUT.png X Y W H ITEM...    the W x H crop at (X, Y) of each ITEM side by side; an ITEM
 //                                    "diff:A.png:B.png" is |A - B| x 8
 // Exit 1 on a bad file (the message names it), 2 on bad arguments.
@@ -62,15 +63,17 @@ int compare(const std::string& a, const std::string& b) {
     return fail(makeError(ErrorCode::InvalidArgument, "'" + a + "' and '" + b + "' differ in size"));
   double sq = 0;
   int mx = 0;
+  size_t over2 = 0;
   for (size_t i = 0; i < x->bytes.size(); ++i) {
     if (i % 4 == 3) continue;
     const int d = std::abs(int(x->bytes[i]) - int(y->bytes[i]));
     sq += double(d) * d;
     mx = std::max(mx, d);
+    over2 += d > 2;
   }
-  const double mse = sq / (double(x->pixelCount()) * 3);
-  if (mse == 0) std::printf("inf %d\n", mx);
-  else std::printf("%.2f %d\n", 10.0 * std::log10(255.0 * 255.0 / mse), mx);
+  const double values = double(x->pixelCount()) * 3, mse = sq / values;
+  if (mse == 0) std::printf("inf %d %.3f\n", mx, 0.0);
+  else std::printf("%.2f %d %.3f\n", 10.0 * std::log10(255.0 * 255.0 / mse), mx, 100.0 * double(over2) / values);
   return 0;
 }
 
