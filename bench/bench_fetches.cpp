@@ -65,7 +65,7 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   if (e == "sepia" && p == "main") return str("method") == "lut" ? 2 : 1;  // + the tone LUT
   if (e == "chromatic_aberration" && p == "main") return 1 + 4 + 4;          // centre + red and blue, bilinear by hand
   if (e == "lens_distortion" && p == "main") return 4;                       // one bilinear lookup by hand
-  if (e == "cas" && p == "main") return 5;                                   // centre + 4 neighbours
+  if (e == "cas" && p == "main") return str("upscale") == "1" ? 5 : 16;      // the cross; upscaled: 4x4 around the sample
   // lut: colour + the table's 3-texel header + the cell's entries (a 3D
   // table, as the benchmark's default identity table is: 8 trilinear, 4
   // tetrahedral; a 1D table would read 6).

@@ -1,4 +1,4 @@
-// The lens and film effects (vignette, chromatic_aberration, film_grain, cas)
+// The lens and film effects (vignette, chromatic_aberration, film_grain, cas with its upscale path)
 // on every backend against their double-precision references
 // (reference_lens.*), GL against Vulkan, the identities at their "off"
 // parameters, and film grain's frame seed.
@@ -106,6 +106,10 @@ const std::vector<LensCase>& lensCases() {
     for (double s : {0.0, 0.4, 1.0})
       c.push_back({"cas_" + std::to_string(int(s * 10)), {{"cas", {{"sharpness", s}}}},
                    [s](const PixelsD& in) { return cas(in, s); }});
+    for (const auto& [s, up] : {std::pair{0.4, std::string("1.5")}, std::pair{1.0, std::string("2")},
+                                std::pair{0.0, std::string("1.25")}})
+      c.push_back({"cas_" + std::to_string(int(s * 10)) + "_upscale_" + up, {{"cas", {{"sharpness", s}, {"upscale", up}}}},
+                   [s = s, up = up](const PixelsD& in) { return casUpscale(in, s, std::stod(up)); }});
     const auto debandCase = [&c](const std::string& id, const DebandParams& p, const ParamOverrides& o) {
       c.push_back({id, {{"deband", o}}, [p](const PixelsD& in) { return deband(in, p); }, tolerance::kDebandSlack,
                    [p](const PixelsD& in) {
@@ -174,10 +178,13 @@ Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, 
     double bound, unit = 0;
     if (!isFloat(gpu.format)) {
       // 1 LSB in code space: sRGB codes are compared after decoding, so
-      // measure in codes by re-encoding both.
-      const Image one = encode(PixelsD{1, 1, {a, 0, 0, 0}}, gpu.format);
-      const Image two = encode(PixelsD{1, 1, {e, 0, 0, 0}}, gpu.format);
-      unit = std::fabs(double(one.bytes[0]) - double(two.bytes[0]));
+      // measure in codes by re-encoding both, in the value's own channel
+      // (alpha is stored linearly, colour through the sRGB curve).
+      const size_t ch = i % 4;
+      PixelsD pa{1, 1, {0, 0, 0, 0}}, pe{1, 1, {0, 0, 0, 0}};
+      pa.rgba[ch] = a, pe.rgba[ch] = e;
+      const Image one = encode(pa, gpu.format), two = encode(pe, gpu.format);
+      unit = std::fabs(double(one.bytes[ch]) - double(two.bytes[ch]));
       bound = tolerance::kRgba8Lsb;
       m.maxLsbOrUlp = std::max(m.maxLsbOrUlp, unit);
       const double ratio = unit / bound;
@@ -444,7 +451,7 @@ TEST_P(LensEffectVsReference, CatalogueListsThemWithTheirParameters) {
   const Registry registry = Registry::withBuiltins();
   const auto list = registry.available();
   const std::vector<std::pair<std::string, size_t>> expected = {
-      {"vignette", 5}, {"chromatic_aberration", 1}, {"film_grain", 4}, {"cas", 1}, {"deband", 5}, {"lens_distortion", 3}};
+      {"vignette", 5}, {"chromatic_aberration", 1}, {"film_grain", 4}, {"cas", 2}, {"deband", 5}, {"lens_distortion", 3}};
   const auto first = std::find_if(list.begin(), list.end(), [](const EffectSummary& e) { return e.name == "vignette"; });
   ASSERT_GE(size_t(list.end() - first), expected.size());
   for (size_t i = 0; i < expected.size(); ++i) {

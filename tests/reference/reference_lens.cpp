@@ -101,6 +101,64 @@ PixelsD cas(const PixelsD& in, double sharpness) {
   return out;
 }
 
+PixelsD casUpscale(const PixelsD& in, double sharpness, double upscale) {
+  const auto size = [&](uint32_t n) { return std::max<uint32_t>(1, uint32_t(std::ceil(double(n) * upscale - 1e-9))); };
+  PixelsD out{size(in.width), size(in.height), {}};
+  out.rgba.assign(size_t(out.width) * out.height * 4, 0.0);
+  const double peak = -1.0 / (8.0 + (5.0 - 8.0) * sharpness);
+  const auto texel = [&](int x, int y) {
+    x = std::clamp(x, 0, int(in.width) - 1), y = std::clamp(y, 0, int(in.height) - 1);
+    return in.at(uint32_t(x), uint32_t(y));
+  };
+  const auto load = [&](int x, int y, int k) { return std::clamp(texel(x, y)[k], 0.0, 1.0); };
+  struct Cross {
+    double mn, mx, w;
+  };
+  // The scale-1 cross around (x, y), channel k: its range and weight w = amp · peak.
+  const auto cross = [&](int x, int y, int k) {
+    const double v[5] = {load(x, y - 1, k), load(x - 1, y, k), load(x, y, k), load(x + 1, y, k), load(x, y + 1, k)};
+    const double mn = *std::min_element(v, v + 5), mx = *std::max_element(v, v + 5);
+    const double amp = mx > 0 ? std::sqrt(std::clamp(std::min(mn, 1.0 - mx) / mx, 0.0, 1.0)) : 0.0;
+    return Cross{mn, mx, amp * peak};
+  };
+  // The sample position is defined as the shader (and the published code)
+  // computes it, in fp32: pp = (x + 0.5) · float(in / out) − 0.5, each step
+  // rounded. Computed in double, pp at row 600 of a 517 → 647 upscale moves by
+  // ~3e-5 px, which the edge-thinned weights turn into ~4e-5 of output.
+  const float rx = float(in.width) / float(out.width), ry = float(in.height) / float(out.height);
+  for (uint32_t oy = 0; oy < out.height; ++oy)
+    for (uint32_t ox = 0; ox < out.width; ++ox) {
+      const float fx = (float(ox) + 0.5f) * rx, fy = (float(oy) + 0.5f) * ry;
+      const double px = double(fx - 0.5f), py = double(fy - 0.5f);
+      const int x = int(std::floor(px)), y = int(std::floor(py));
+      const double tx = px - x, ty = py - y;
+      const double s0 = (1 - tx) * (1 - ty), t0 = tx * (1 - ty), u0 = (1 - tx) * ty, v0 = tx * ty;
+      // The thinning uses green's range; the weights are per channel.
+      const Cross gf = cross(x, y, 1), gg = cross(x + 1, y, 1), gj = cross(x, y + 1, 1), gk = cross(x + 1, y + 1, 1);
+      const double thin = 1.0 / 32.0;
+      const double s = s0 / (thin + gf.mx - gf.mn), t = t0 / (thin + gg.mx - gg.mn);
+      const double u = u0 / (thin + gj.mx - gj.mn), v = v0 / (thin + gk.mx - gk.mn);
+      double* o = out.at(ox, oy);
+      for (int k = 0; k < 3; ++k) {
+        const double wf = cross(x, y, k).w, wg = cross(x + 1, y, k).w, wj = cross(x, y + 1, k).w, wk = cross(x + 1, y + 1, k).w;
+        // Each of f g j k contributes its cross filter (centre 1, four neighbours w) times its weight.
+        struct Tap {
+          int dx, dy;
+          double q;
+        };
+        const Tap taps[12] = {{0, -1, wf * s},          {-1, 0, wf * s},          {1, -1, wg * t},
+                              {2, 0, wg * t},           {-1, 1, wj * u},          {0, 2, wj * u},
+                              {2, 1, wk * v},           {1, 2, wk * v},           {0, 0, s + wg * t + wj * u},
+                              {1, 0, t + wf * s + wk * v}, {0, 1, u + wf * s + wk * v}, {1, 1, v + wg * t + wj * u}};
+        double sum = 0, weight = 0;
+        for (const Tap& tap : taps) sum += tap.q * load(x + tap.dx, y + tap.dy, k), weight += tap.q;
+        o[k] = std::clamp(sum / weight, 0.0, 1.0);
+      }
+      o[3] = s0 * texel(x, y)[3] + t0 * texel(x + 1, y)[3] + u0 * texel(x, y + 1)[3] + v0 * texel(x + 1, y + 1)[3];
+    }
+  return out;
+}
+
 namespace {
 double unit(uint32_t h) { return double(h >> 8) / 16777216.0; }
 }  // namespace

@@ -36,6 +36,8 @@ PixelsD filmGrain(const PixelsD& in, const FilmGrainParams& p);
 uint32_t hash32(uint32_t x);
 
 PixelsD cas(const PixelsD& in, double sharpness);
+// CAS's upscale path (cas.hlsl): output ceil(size · upscale) per side.
+PixelsD casUpscale(const PixelsD& in, double sharpness, double upscale);
 
 struct DebandParams {
   double threshold = 0.004;

@@ -171,6 +171,29 @@ TEST_F(HostileEffectFiles, IntValuesOutsideThe32BitRangeAreLocated) {
   EXPECT_EQ(ok->params[0].min[0], -2147483648.0) << "an int's range defaults to the 32-bit range";
 }
 
+TEST_F(HostileEffectFiles, NamedScalesMustNameAnEnumOfScales) {
+  const auto text = [](const std::string& param, const std::string& inputs) {
+    return R"({"name": "s", "parameters": {"up": )" + param + R"(}, "passes": [{"name": "p", "shader": "x.hlsl", "inputs": [)" +
+           inputs + R"(], "size": {"scale": "up"}}]})";
+  };
+  const std::string good = R"({"type": "enum", "choices": ["1", "1.5"], "default": "1"})";
+  for (const std::string& bad : {std::string(R"({"type": "float", "default": 1})"),
+                                 std::string(R"({"type": "enum", "choices": ["1", "0"], "default": "1"})"),
+                                 std::string(R"({"type": "enum", "choices": ["1", "inf"], "default": "1"})"),
+                                 std::string(R"({"type": "enum", "choices": ["1", "17"], "default": "1"})"),
+                                 std::string(R"({"type": "enum", "choices": ["1", "x2"], "default": "1"})")}) {
+    auto r = parseEffectDescription("s.pfx", text(bad, R"("input")"));
+    ASSERT_FALSE(r.ok()) << bad << " was accepted as a scale";
+    std::cout << "  " << bad << ": " << r.error().describe() << "\n";
+    EXPECT_NE(r.error().describe().find("numbers in (0, 16]"), std::string::npos);
+  }
+  auto none = parseEffectDescription("s.pfx", text(good, ""));
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.error().describe().find("relative to the pass's first input"), std::string::npos) << none.error().describe();
+  auto ok = parseEffectDescription("s.pfx", text(good, R"("input")"));
+  ASSERT_TRUE(ok.ok()) << ok.error().describe();
+}
+
 TEST_F(HostileEffectFiles, DivideByChoicesMustBeWholeDivisors) {
   for (const char* bad : {"inf", "nan", "2.5", "0", "1e9"}) {
     const std::string text = std::string(R"({"name": "d", "parameters": {"by": {"type": "enum", "choices": ["1", ")") + bad +

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <iostream>
 #include <optional>
+#include <tuple>
 
 #include "postfx/chain.hpp"
 #include "postfx/null_device.hpp"
@@ -205,6 +206,24 @@ TEST_F(PlanOnNullDevice, SkippedPassesForwardTheirInputAndDividedSizesFollowTheP
   EXPECT_EQ(p.passes[3].output.width, 3u);
   EXPECT_EQ(p.passes[3].output.height, 517u);
   EXPECT_EQ(p.passes[3].target, -1) << "up writes the chain output";
+}
+
+// cas's `upscale` names its pass's scale ({"scale": "upscale"}): the output
+// grows with it (ceil), and changing it replans.
+TEST_F(PlanOnNullDevice, NamedScalesFollowTheParameter) {
+  Chain chain(device(), unitRegistry());
+  auto cas = chain.insert("cas");
+  ASSERT_TRUE(cas.ok());
+  Plan p = planOf(chain, {97, 61, Format::RGBA8_UNORM});
+  ASSERT_EQ(p.passes.size(), 1u);
+  EXPECT_EQ(p.passes[0].output.width, 97u);
+  for (const auto& [choice, w, h] : {std::tuple{"1.5", 146u, 92u}, std::tuple{"2", 194u, 122u}, std::tuple{"1.25", 122u, 77u}}) {
+    ASSERT_TRUE(chain.setParam(*cas, "upscale", std::string(choice)).ok());
+    p = planOf(chain, {97, 61, Format::RGBA8_UNORM});
+    ASSERT_EQ(p.passes.size(), 1u);
+    EXPECT_EQ(p.passes[0].output.width, w) << "ceil(97 * " << choice << ")";
+    EXPECT_EQ(p.passes[0].output.height, h) << "ceil(61 * " << choice << ")";
+  }
 }
 
 }  // namespace

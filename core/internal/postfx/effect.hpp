@@ -74,10 +74,12 @@ using SkipCondition = IdentityCondition;
 // The size of a pass's target. Rounding is ceil, never below 1 pixel, so a
 // chain of halvings of a 3×517 image goes 2×259, 1×130, 1×65, ... 1×1.
 struct SizeRule {
-  enum class Kind : uint8_t { Input, Scale, SameAs, Fixed, DivideBy } kind = Kind::Input;
+  enum class Kind : uint8_t { Input, Scale, SameAs, Fixed, DivideBy, ScaleBy } kind = Kind::Input;
   double scale = 1.0;   // Scale: relative to the pass's first input
   std::string divideBy; // DivideBy: the first input's size over this parameter's value
                         // (an int, or an enum whose choices are numbers)
+  std::string scaleBy;  // ScaleBy: the first input's size times this parameter's value
+                        // (an enum whose choices are numbers in (0, 16])
   std::string sameAs;   // SameAs: an earlier pass's name ("input": the effect's input)
   uint32_t width = 1, height = 1;  // Fixed
 };

@@ -58,10 +58,13 @@ class Parser {
     if (v.is_string() && v.get<std::string>() == "input") return r;
     if (!v.is_object() || v.size() != 1)
       return error(pointer, "size is \"input\", {\"scale\": s}, {\"same_as\": pass} or {\"fixed\": [w, h]}");
-    if (v.contains("scale")) {
+    if (v.contains("scale") && v["scale"].is_string()) {
+      r.kind = SizeRule::Kind::ScaleBy;
+      r.scaleBy = v["scale"].get<std::string>();
+    } else if (v.contains("scale")) {
       const json& s = v["scale"];
       if (!s.is_number() || !(s.get<double>() > 0.0) || s.get<double>() > 16.0)
-        return error(pointer + "/scale", "scale must be a number in (0, 16]");
+        return error(pointer + "/scale", "scale must be a number in (0, 16] or name an enum parameter");
       r.kind = SizeRule::Kind::Scale;
       r.scale = s.get<double>();
     } else if (v.contains("same_as")) {
@@ -266,6 +269,18 @@ class Parser {
       if (!numeric)
         return error(pp + "/size/divide_by", "divide_by names an int parameter with min >= 1 or an enum whose choices are whole numbers in [1, 16384]");
       if (pass.inputs.empty()) return error(pp + "/size", "a divided size is relative to the pass's first input, and it has none");
+    }
+    if (pass.size.kind == SizeRule::Kind::ScaleBy) {
+      auto it = std::find_if(e.params.begin(), e.params.end(), [&](const ParamDesc& pd) { return pd.name == pass.size.scaleBy; });
+      bool numeric = it != e.params.end() && it->type == ParamType::Enum;
+      if (numeric)
+        for (const auto& ch : it->choices) {
+          char* end = nullptr;
+          const double v = std::strtod(ch.c_str(), &end);
+          if (end == ch.c_str() || *end != 0 || !(v > 0 && v <= 16)) numeric = false;  // "inf", "nan", "0" are not scales
+        }
+      if (!numeric) return error(pp + "/size/scale", "a scale given by name names an enum whose choices are numbers in (0, 16]");
+      if (pass.inputs.empty()) return error(pp + "/size", "a scaled size is relative to the pass's first input, and it has none");
     }
     return okStatus();
   }

@@ -138,6 +138,7 @@ Result<std::shared_ptr<const EffectDefinition>> linkEffect(EffectDescription des
   for (const auto& pass : desc.passes) {
     for (const auto& c : pass.skipWhen) markNamed(c.param);
     if (pass.size.kind == SizeRule::Kind::DivideBy) markNamed(pass.size.divideBy);
+    if (pass.size.kind == SizeRule::Kind::ScaleBy) markNamed(pass.size.scaleBy);
     if (!pass.repeat.maxParam.empty()) markNamed(pass.repeat.maxParam);
     if (!pass.repeat.checkEveryParam.empty()) markNamed(pass.repeat.checkEveryParam);
     if (!pass.formatParam.empty()) markNamed(pass.formatParam);

@@ -38,6 +38,7 @@ bool planRelevant(const EffectDefinition& def, size_t param) {
   if (named(def.desc.identityWhen)) return true;
   for (const auto& p : def.desc.passes)
     if (named(p.skipWhen) || (p.size.kind == SizeRule::Kind::DivideBy && p.size.divideBy == name) ||
+        (p.size.kind == SizeRule::Kind::ScaleBy && p.size.scaleBy == name) ||
         p.repeat.maxParam == name || p.repeat.checkEveryParam == name || p.formatParam == name ||
         std::any_of(p.defines.begin(), p.defines.end(),
                     [&](const DefineRule& d) { return d.kind == DefineRule::Kind::Param && d.source == name; }))

@@ -29,7 +29,7 @@ double numericValue(const EffectState& effect, const std::string& param);
 // "format" (nullopt: the chain's intermediate format).
 std::optional<Format> passFormat(const EffectState& effect, const PassDescription& pass);
 // Whether parameter `param` can change the plan: named by identity_when,
-// skip_when, a divide_by size rule, a repeat rule, a format or a define.
+// skip_when, a divide_by or named scale size rule, a repeat rule, a format or a define.
 bool planRelevant(const EffectDefinition& def, size_t param);
 // Whether `param` is read by the generator of a table an {"entries": ...}
 // define counts (so a change may select another variant).

@@ -217,6 +217,12 @@ TextureDesc PassPlanner::sizeOf(const EffectState& effect, size_t p, const Textu
       out.height = scaled(first.height, 1.0 / divisor);
       break;
     }
+    case SizeRule::Kind::ScaleBy: {
+      const double factor = numericValue(effect, size.scaleBy);
+      out.width = scaled(first.width, factor);
+      out.height = scaled(first.height, factor);
+      break;
+    }
     case SizeRule::Kind::SameAs:
       if (size.sameAs != "input")
         for (size_t k = 0; k < p; ++k)
