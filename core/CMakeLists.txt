@@ -37,6 +37,7 @@ add_library(postfx_core_base_objects OBJECT
   src/effects/cube_lut.cpp
   src/effects/lut_strip.cpp
   src/effects/noise_maps.cpp
+  src/effects/smaa_area.cpp src/effects/smaa_search.cpp
   src/effects/param_order.cpp
   src/effects/resource_description.cpp
   src/effects/registry.cpp

@@ -9,7 +9,7 @@ target_link_libraries(postfx-shaderc PRIVATE postfx_core_base postfx::core_inter
 postfx_warnings(postfx-shaderc)
 
 # The catalogue, in the order `postfx list` shows it.
-set(POSTFX_BUILTIN_EFFECTS monochrome sepia tonemap gaussian_blur edges_color_difference sobel canny edges_depth_normal cartoon depth_of_field heat_shimmer fire clouds plasma_glass auto_exposure bloom motion_blur_feedback motion_blur_accumulate motion_blur_velocity fxaa vignette chromatic_aberration film_grain cas deband lens_distortion lut)
+set(POSTFX_BUILTIN_EFFECTS monochrome sepia tonemap gaussian_blur edges_color_difference sobel canny edges_depth_normal cartoon depth_of_field heat_shimmer fire clouds plasma_glass auto_exposure bloom motion_blur_feedback motion_blur_accumulate motion_blur_velocity fxaa vignette chromatic_aberration film_grain cas deband lens_distortion lut smaa)
 
 set(gen ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${gen})

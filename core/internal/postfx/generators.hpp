@@ -122,4 +122,61 @@ void sepiaToneEntry(double y, double i, double q, double rgb[3]);
 // L), L − 1) / (L − 1)), L = levels ≥ 2: black stays black, white white.
 double celStepEntry(size_t k, size_t width, int levels);
 
+// ---- smaa's tables (core/src/effects/smaa_area.cpp, smaa_search.cpp).
+//
+// Edge texels (the edge pass's output): R = an edge on the texel's left
+// border, G = on its top border, 0 or 1. The edge search reads a pair of
+// texels along a line with one bilinear fetch placed ¼ texel from the nearer
+// one (the "near" texel, weight ¾; the "far" one ¼) and ⅛ texel from the
+// line's own row or column (the "main" one, weight ⅞; the row above or the
+// column to the left, the "other", ⅛). Each channel of that read is then
+// code/32 with code = 21·near_main + 7·far_main + 3·near_other + 1·far_other.
+struct SmaaPairBits {
+  bool nearMain = false, farMain = false, nearOther = false, farOther = false;
+};
+// Decodes a code in [0, 32]; false when no 0/1 edges give it.
+bool smaaDecodePair(int code, SmaaPairBits& bits);
+//
+// "smaa_search" (33 × 33 or more; no settings): texel (x, y) with x the code
+// of the crossing channel and y the code of the line's channel (G for a
+// horizontal line, R for a vertical one) of the search's last read holds, in
+// R, how many of the pair's texels (0, 1, 2) the line still covers when the
+// search goes towards −x (or −y), counted from the near texel (the line goes
+// on onto a texel when its line bit in the main row is set and no crossing
+// edge, in either row, lies on the border crossed to reach it); in G the same
+// towards +x (or +y). The line's end texel is then near + 1 − R towards −,
+// near − 1 + G towards +. Codes no pair gives hold 0.
+struct SmaaSearchStep {
+  int towardsNegative = 0, towardsPositive = 0;
+};
+SmaaSearchStep smaaSearchStep(int lineCode, int crossingCode);
+void smaaSearchTable(uint32_t width, uint32_t height, std::span<float> rgba);
+//
+// "smaa_area" (at least 4·kSmaaAreaTile square; no settings): the share of a
+// pixel on an orthogonal edge line that takes the colour across the line. The
+// line runs along the pixel's border over the pixels from the one at
+// distance l before it to the one at distance r after it (d = l + r + 1
+// pixels, the pixel at [l, l + 1] along it). At each end a crossing edge (on
+// the border past the end texel) lies on the pixel's own side ("down", code
+// 1), the far side ("up", 2), both (3) or neither (0). The reconstructed edge
+// is a line y(t) across the border (y < 0 on the pixel's side):
+//   ends of one crossing each, on the same side s (±½): U, from (0, s) to
+//     (d/2, 0) and on to (d, s);
+//   one end with one crossing on side s and the other end with one on the
+//     opposite side or with both: Z, from s at that end to −s at the other;
+//   one crossing at one end and none at the other: L, from s at that end to
+//     0 at the middle (d/2);
+//   otherwise (none, or both at both ends) no line.
+// own = ∫ over [l, l + 1] ∩ the line of max(−y, 0) (the pixel's area past the
+// line, which takes the colour across the border), across = ∫ max(y, 0) (the
+// neighbour's area past the line, which takes this pixel's). Texel
+// (c_l·T + l, c_r·T + r), T = kSmaaAreaTile, holds (own, across, 0, 1).
+inline constexpr uint32_t kSmaaAreaTile = 64;  // distances 0..63: searches of up to 32 steps
+inline constexpr int kSmaaCrossingNone = 0, kSmaaCrossingDown = 1, kSmaaCrossingUp = 2, kSmaaCrossingBoth = 3;
+struct SmaaArea {
+  double own = 0, across = 0;
+};
+SmaaArea smaaOrthogonalArea(int leftCode, int rightCode, int leftDistance, int rightDistance);
+void smaaAreaTable(uint32_t width, uint32_t height, std::span<float> rgba);
+
 }  // namespace postfx

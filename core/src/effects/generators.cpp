@@ -145,6 +145,11 @@ void texelMap(const EffectDescription&, const ResourceDesc& r, std::span<const P
     }
 }
 
+template <void (*Table)(uint32_t, uint32_t, std::span<float>)>
+void tableMap(const EffectDescription&, const ResourceDesc& r, std::span<const ParamComponents>, std::span<float> rgba) {
+  Table(r.width, r.height, rgba);
+}
+
 // color_lut: file-backed; `generate` is never called for it.
 void noTexels(const EffectDescription&, const ResourceDesc&, std::span<const ParamComponents>, std::span<float>) {}
 
@@ -163,6 +168,8 @@ const Generator kGenerators[] = {
     {"perturbation", {}, perturbationMap, true, true},
     {"fire_base", {}, texelMap<fireBaseTexel>, true, false},
     {"sphere_env", {}, texelMap<sphereEnvTexel>, true, false},
+    {"smaa_area", {}, tableMap<smaaAreaTable>, true, false},
+    {"smaa_search", {}, tableMap<smaaSearchTable>, true, false},
     {"color_lut", {}, noTexels, true, false, nullptr, loadLutTexture},
 };
 
