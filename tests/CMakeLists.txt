@@ -32,6 +32,7 @@ add_executable(postfx_unit_tests
   support/fault_sequence.cpp
   unit/cube_lut_test.cpp
   unit/file_param_test.cpp
+  unit/smaa_tables_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -152,6 +153,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_cartoon.cpp
     reference/reference_perturbation.cpp
     reference/reference_fxaa.cpp
+    gpu/smaa_test.cpp
+    reference/reference_smaa.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE

@@ -122,6 +122,16 @@ std::vector<Row> toleranceRows() {
        "the blend offset is continuous in fp32 lumas (~1e-6 texel off, times steps up to the HDR highlight 6); the "
        "early exit, orientation, pair and end-of-edge tests decide in fp32, and some tie exactly in real arithmetic "
        "(a two-colour edge at a 1.5-texel step: \\|end\\| = gradient/4), where rounding decides"},
+      {"smaa",
+       "the format's bound per value (RGBA8 " + num(kRgba8Lsb) + " LSB, RGBA16F " + num(kRgba16fUlps) +
+           " fp16 ulps, RGBA32F " + num(kRgba32fRelative) +
+           " × max(1, \\|e\\|)); inputs with no edge decision within " + num(kSmaaEdgeMargin) +
+           " of flipping; either blend axis where the decision is within " + num(kSmaaBlendMargin) +
+           " of the larger weight; on aliased shapes the RMS distance from a 16×16-supersampled rendering must drop "
+           "below " + num(kSmaaAliasingRatio) + " of the aliased one's",
+       "edge bits and line ends are exact (0/1 texels; the searches' bilinear reads are used only as rounded "
+       "codes), areas are fp32 roundings of exact values and the blend is a few fp32 operations; the edge tests "
+       "decide in fp32 (pow, a luma sum: ~1e-6 off), the axis compares fp32 products"},
       {"canny (binary output)",
        "every pixel equal, except where a decision is within " + num(kCannyMargin) + " (" +
            num(kCannyLinearMargin) +

@@ -117,6 +117,22 @@ inline constexpr double kFxaaDecisionMargin = 1e-5;
 // rendering after FXAA below this share of the distance before.
 inline constexpr double kFxaaAliasingRatio = 0.75;
 
+// --- smaa ------------------------------------------------------------------------
+// Per value the format's own bound, no slack: edge bits and line ends are exact
+// (0/1 texels; the searches' bilinear reads are used only as rounded codes),
+// the areas are fp32 roundings of exact values, the blend a few fp32 operations.
+// The edge tests decide in fp32 (sRGB encode by pow, a luma dot product:
+// ~1e-6 off the double values); the test inputs must have no edge decision
+// within this of going the other way (the reference counts them).
+inline constexpr double kSmaaEdgeMargin = 1e-4;
+// The blend's axis decision compares fp32 products of fp32-rounded areas
+// (~1e-7 relative): within this share of the larger weight, either axis is
+// accepted (and the no-blend test within this of 1e-5).
+inline constexpr double kSmaaBlendMargin = 1e-6;
+// The property: RMS distance of aliased shapes from their supersampled
+// rendering after SMAA below this share of the distance before.
+inline constexpr double kSmaaAliasingRatio = 0.75;
+
 // --- Binary and excused-pixel outputs -----------------------------------------
 inline constexpr double kCannyMargin = 1e-4;
 inline constexpr double kCannyLinearMargin = 1e-2;
