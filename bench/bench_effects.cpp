@@ -67,6 +67,8 @@ std::vector<Case> effectCases() {
     cases.push_back(single("variant", {"depth_of_field", {{"downsample", std::string(downsample)}}}));
   cases.push_back(single("variant", {"motion_blur_velocity", {{"samples", int64_t(16)}}}));
   for (const char* preset : {"10", "39"}) cases.push_back(single("variant", {"fxaa", {{"preset", std::string(preset)}}}));
+  cases.push_back(single("variant", {"smaa", {{"max_search_steps", int64_t(32)}}}));
+  cases.push_back(single("variant", {"smaa", {{"edge_detection", std::string("color")}}}));
   for (const char* curve : {"reinhard", "reinhard_white", "aces", "clamp"})
     cases.push_back(single("variant", {"tonemap", {{"curve", std::string(curve)}}}, Input::Hdr));
   for (const char* levels : {"3", "6"})

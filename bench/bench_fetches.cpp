@@ -71,6 +71,16 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   // tetrahedral; a 1D table would read 6).
   if (e == "lut" && p == "main") return 1 + 3 + (str("interpolation") == "tetrahedral" ? 4 : 8);
   if (e == "fxaa" && p == "main") return fxaaFetches(str("preset"));
+  // smaa: edges 7 (centre, left, top; past the early exit right, bottom and
+  // the two beyond left and top); weights, a pixel with both edges whose
+  // searches run every step: its edges + per axis 2 · max_search_steps
+  // bilinear pair reads, 2 search-table reads, 4 crossing Loads, 1 area
+  // read and 4 corner Loads; blend 3 weights + the colour and 2 neighbours.
+  if (e == "smaa") {
+    if (p == "edges") return 7;
+    if (p == "weights") return 1 + 2 * (2 * uint32_t(num("max_search_steps")) + 11);
+    if (p == "blend") return 6;
+  }
   if (e == "deband" && p == "main") return 1 + 16 * uint32_t(num("iterations"));  // 4 bilinear-by-hand per iteration
   if (e == "edges_color_difference" && p == "main") return 5;                // centre + 4 neighbours
   if (e == "sobel" && p == "main") return 8;                                 // 3×3 without the centre
