@@ -280,6 +280,26 @@ TEST_P(SmaaVsReference, ReducesAliasingAgainstSupersampledShapes) {
   }
 }
 
+// Without the diagonal search, a 45° staircase of single steps is a chain of
+// one-pixel Z lines: every pixel inside the staircase gets 1/8 on both of its
+// borders, the area a straight 45° line through the steps' midpoints cuts
+// off each pixel (docs/effects.md, "SMAA"). Checked on the reference (the GPU
+// matches it on the shapes above).
+TEST(SmaaReference, FortyFiveDegreeStaircaseGetsAnEighthPerBorder) {
+  PixelsD img = flat(32, 32);
+  for (uint32_t y = 0; y < 32; ++y)
+    for (uint32_t x = 0; x < 32; ++x)
+      if (x + y >= 32) img.at(x, y)[0] = 0.05, img.at(x, y)[1] = 0.05, img.at(x, y)[2] = 0.05;
+  const PixelsD weights = reference::smaaWeights(reference::smaaEdges(img, SmaaParams{}), SmaaParams{});
+  size_t checked = 0;
+  for (uint32_t y = 4; y < 28; ++y) {
+    const double* w = weights.at(32 - y, y);  // the staircase's first pixel in row y
+    for (int k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(w[k], 0.125) << "row " << y << " channel " << k;
+    ++checked;
+  }
+  std::cout << "  [smaa] 45-degree staircase: " << checked << " pixels with weights 1/8 on both borders\n";
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, SmaaVsReference, ::testing::ValuesIn(backendNames()), backendParamName);
 
 TEST(SmaaCrossBackend, GlMatchesVulkan) {
