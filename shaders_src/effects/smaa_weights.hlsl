@@ -38,7 +38,7 @@ SamplerState edges_sampler : register(s0);
 Texture2D area_table : register(t1);
 Texture2D search_table : register(t2);
 
-static const int kAreaTile = 64;  // kSmaaAreaTile
+static const int kAreaTile = 65;  // kSmaaAreaTile: distances 0..64
 
 float2 smaa_edge(int2 q, int2 size) { return edges.Load(int3(clamp(q, int2(0, 0), size - 1), 0)).rg; }
 

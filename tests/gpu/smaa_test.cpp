@@ -5,7 +5,9 @@
 // Inputs: aliased shapes (one sample per pixel at its centre: a rotated
 // rectangle, a disc with alpha 0.6, a long 2-pixel line at slope 1/30, a
 // triangle, text-like strokes and a 1-pixel vertical line) at 97×61 and
-// 128×96, in a handful of flat colours whose luma steps all lie clearly off
+// 128×96 (and at 7×3 and 1×1, where every search and neighbour read is
+// clamped), and two 100-pixel edges a step apart at 200×10 (longer than any
+// search), in a handful of flat colours whose luma steps all lie clearly off
 // the threshold and off the contrast adaptation's ratio, so no edge decision
 // depends on rounding (the reference counts the decisions within
 // kSmaaEdgeMargin; the test asserts there are none). Formats RGBA8 UNORM and
@@ -24,6 +26,7 @@
 // format.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -90,13 +93,30 @@ PixelsD flat(uint32_t width, uint32_t height) {
   return p;
 }
 
+// Two long horizontal edges with a one-pixel step between them at the
+// middle: lines longer than the longest search (2 · 32 texels) on both sides.
+PixelsD longSteps(double hdr) {
+  PixelsD p{200, 10, std::vector<double>(200 * 10 * 4)};
+  for (uint32_t y = 0; y < p.height; ++y)
+    for (uint32_t x = 0; x < p.width; ++x) {
+      const bool bright = y < (x < 100 ? 4u : 5u);
+      double* c = p.at(x, y);
+      c[0] = bright ? 0.8 * hdr : 0.02, c[1] = bright ? 0.55 : 0.03, c[2] = bright ? 0.05 : 0.06, c[3] = 1.0;
+    }
+  return p;
+}
+
 struct NamedInput {
   std::string id;
   PixelsD pixels;
 };
 std::vector<NamedInput> smaaInputs(Format format) {
   const double hdr = isFloat(format) ? 5.0 : 1.0;
-  return {{"shapes_97x61", aliasedShapes(97, 61, hdr)}, {"shapes_128x96", aliasedShapes(128, 96, hdr)}};
+  return {{"shapes_97x61", aliasedShapes(97, 61, hdr)},
+          {"shapes_128x96", aliasedShapes(128, 96, hdr)},
+          {"shapes_7x3", aliasedShapes(7, 3, hdr)},
+          {"shapes_1x1", aliasedShapes(1, 1, hdr)},
+          {"long_steps_200x10", longSteps(hdr)}};
 }
 
 struct SmaaCase {
@@ -284,8 +304,9 @@ TEST_P(SmaaVsReference, ReducesAliasingAgainstSupersampledShapes) {
 // one-pixel Z lines: every pixel inside the staircase gets 1/8 on both of its
 // borders, the area a straight 45° line through the steps' midpoints cuts
 // off each pixel (docs/effects.md, "SMAA"). Checked on the reference (the GPU
-// matches it on the shapes above).
-TEST(SmaaReference, FortyFiveDegreeStaircaseGetsAnEighthPerBorder) {
+// matches it on the shapes above); registered per backend only because ctest
+// runs this binary's tests by backend name, like the next one.
+TEST_P(SmaaVsReference, FortyFiveDegreeStaircaseGetsAnEighthPerBorder) {
   PixelsD img = flat(32, 32);
   for (uint32_t y = 0; y < 32; ++y)
     for (uint32_t x = 0; x < 32; ++x)
@@ -298,6 +319,17 @@ TEST(SmaaReference, FortyFiveDegreeStaircaseGetsAnEighthPerBorder) {
     ++checked;
   }
   std::cout << "  [smaa] 45-degree staircase: " << checked << " pixels with weights 1/8 on both borders\n";
+}
+
+// `postfx list` shows it, built in, with its five parameters.
+TEST_P(SmaaVsReference, CatalogueListsItWithItsParameters) {
+  const auto list = Registry::withBuiltins().available();
+  const auto it = std::find_if(list.begin(), list.end(), [](const EffectSummary& e) { return e.name == "smaa"; });
+  ASSERT_NE(it, list.end());
+  EXPECT_EQ(it->origin, "built-in");
+  ASSERT_EQ(it->params.size(), 5u);
+  EXPECT_EQ(it->params[0].name, "edge_detection");
+  EXPECT_EQ(it->params[3].name, "max_search_steps");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, SmaaVsReference, ::testing::ValuesIn(backendNames()), backendParamName);

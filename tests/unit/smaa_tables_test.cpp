@@ -126,8 +126,8 @@ TEST(SmaaArea, TableHoldsTheAreasInItsLayout) {
   g->generate(EffectDescription{}, r, {}, rgba);
   for (int cl = 0; cl < 4; ++cl)
     for (int cr = 0; cr < 4; ++cr)
-      for (int l : {0, 1, 7, 31, 63})
-        for (int rr : {0, 2, 16, 63}) {
+      for (int l : {0, 1, 7, 31, 63, 64})
+        for (int rr : {0, 2, 16, 63, 64}) {
           const size_t at = (size_t(cr * kSmaaAreaTile + rr) * r.width + size_t(cl * kSmaaAreaTile + l)) * 4;
           const SmaaArea a = smaaOrthogonalArea(cl, cr, l, rr);
           EXPECT_EQ(rgba[at], float(a.own));

@@ -152,7 +152,7 @@ struct SmaaSearchStep {
 SmaaSearchStep smaaSearchStep(int lineCode, int crossingCode);
 void smaaSearchTable(uint32_t width, uint32_t height, std::span<float> rgba);
 //
-// "smaa_area" (at least 4·kSmaaAreaTile square; no settings): the share of a
+// "smaa_area" (at least 4·kSmaaAreaTile = 260 square; no settings): the share of a
 // pixel on an orthogonal edge line that takes the colour across the line. The
 // line runs along the pixel's border over the pixels from the one at
 // distance l before it to the one at distance r after it (d = l + r + 1
@@ -171,7 +171,9 @@ void smaaSearchTable(uint32_t width, uint32_t height, std::span<float> rgba);
 // line, which takes the colour across the border), across = ∫ max(y, 0) (the
 // neighbour's area past the line, which takes this pixel's). Texel
 // (c_l·T + l, c_r·T + r), T = kSmaaAreaTile, holds (own, across, 0, 1).
-inline constexpr uint32_t kSmaaAreaTile = 64;  // distances 0..63: searches of up to 32 steps
+// Distances 0..64: a search of s reads ends at most 2s texels away towards +
+// (it starts at the next texel) and 2s − 1 towards −; s ≤ 32.
+inline constexpr uint32_t kSmaaAreaTile = 65;
 inline constexpr int kSmaaCrossingNone = 0, kSmaaCrossingDown = 1, kSmaaCrossingUp = 2, kSmaaCrossingBoth = 3;
 struct SmaaArea {
   double own = 0, across = 0;
