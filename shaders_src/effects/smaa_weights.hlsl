@@ -1,5 +1,5 @@
-// smaa, pass 2 of 3: blending weights of the orthogonal edge lines (Jimenez
-// et al. 2012). Input: the edge pass (R = left border, G = top border),
+// smaa, pass 2 of 3: blending weights of the orthogonal and diagonal edge
+// lines (Jimenez et al. 2012). Input: the edge pass (R = left border, G = top border),
 // filtered linearly; the "smaa_area" and "smaa_search" tables (their
 // definitions: core/internal/postfx/generators.hpp). Writes, for the edge on
 // the pixel's top border, R = the share of this pixel that takes the colour
@@ -27,6 +27,23 @@
 //     sat(1 − k·nl·R(xl, y − 2) − k·nr·R(xr + 1, y − 2)): a crossing edge that
 //     goes on past the next pixel marks a real corner, which keeps more of
 //     its shape.
+// Diagonal lines (MAX_SEARCH_STEPS_DIAG > 0), looked for first at a pixel
+// with a top edge; when one is found its weights replace both orthogonal
+// ones. A pixel p of a staircase "/" has both edges and so do p + k·(1, −1);
+// of a staircase "\" the top edge with the left edge of its right
+// neighbour, and so do p + k·(1, 1). Each kind is walked both ways, at most
+// max_search_steps_diag pixels, to f pixels before p (the first end, the
+// smaller x) and l after it; a run of n = f + l + 1 ≥ 4 is a line. At each end
+// where the walk found a pixel that is not part of the run (not where it ran
+// out of steps), the edges at the corner the staircase leaves by tell how
+// the line goes on: horizontally (h) or vertically (v), one of the two (else
+// nothing). "/": first end (xf, yf): h = top(xf − 1, yf + 1), v =
+// left(xf, yf + 1); last (xl, yl): h = top(xl + 1, yl), v = left(xl + 1, yl − 1);
+// h bends the line away at the first end and into the pixels at the last,
+// v the other way. "\": first: h = top(xf − 1, yf), v = left(xf, yf − 1);
+// last: h = top(xl + 1, yl + 1), v = left(xl + 1, yl + 1); h into at the
+// first, away at the last, v the other way. (R, G) = the diagonal area of
+// (code_first, code_last, f, l), summed over the two kinds.
 // GL and Vulkan read the same values (the bilinear reads combine 0/1 texels
 // with weights exact in 8 bits, and only their rounded codes are used); the
 // double reference is tests/reference/reference_smaa.*.
@@ -39,6 +56,7 @@ Texture2D area_table : register(t1);
 Texture2D search_table : register(t2);
 
 static const int kAreaTile = 65;  // kSmaaAreaTile: distances 0..64
+static const int kDiagTile = 21;  // kSmaaDiagTile: distances 0..20
 
 float2 smaa_edge(int2 q, int2 size) { return edges.Load(int3(clamp(q, int2(0, 0), size - 1), 0)).rg; }
 
@@ -122,6 +140,54 @@ float2 smaa_vertical(int2 p, int2 size) {
   return smaa_scale(w, smaa_rounding(dt, db), own, beyond);
 }
 
+#if MAX_SEARCH_STEPS_DIAG > 0
+// q belongs to a "/" run (both edges) or a "\" run (top edge, and the left
+// edge of its right neighbour).
+bool smaa_on_diagonal(int2 q, bool rising, int2 size) {
+  const float2 e = smaa_edge(q, size);
+  return rising ? (e.r > 0.5 && e.g > 0.5) : (e.g > 0.5 && smaa_edge(q + int2(1, 0), size).r > 0.5);
+}
+
+// How many run pixels follow p along dir; `found`: the walk met one that is not.
+int smaa_diagonal_walk(int2 p, int2 dir, bool rising, int2 size, out bool found) {
+  found = false;
+  int n = 0;
+  [loop] for (int k = 1; k <= MAX_SEARCH_STEPS_DIAG; ++k) {
+    if (!smaa_on_diagonal(p + dir * k, rising, size)) {
+      found = true;
+      break;
+    }
+    n = k;
+  }
+  return n;
+}
+
+// 1: into the pixels, 2: away, 0: nothing (also when both edges are set).
+int smaa_diagonal_code(bool found, float h, float v, int ifH, int ifV) {
+  if (!found || (h > 0.5) == (v > 0.5)) return 0;
+  return h > 0.5 ? ifH : ifV;
+}
+
+float2 smaa_diagonal_kind(int2 p, bool rising, int2 size) {
+  if (!smaa_on_diagonal(p, rising, size)) return float2(0.0, 0.0);
+  const int2 dir = rising ? int2(1, -1) : int2(1, 1);
+  bool foundFirst, foundLast;
+  const int f = smaa_diagonal_walk(p, -dir, rising, size, foundFirst);
+  const int l = smaa_diagonal_walk(p, dir, rising, size, foundLast);
+  if (f + l + 1 < 4) return float2(0.0, 0.0);
+  const int2 first = p - dir * f, last = p + dir * l;
+  int cf, cl;
+  if (rising) {
+    cf = smaa_diagonal_code(foundFirst, smaa_edge(first + int2(-1, 1), size).g, smaa_edge(first + int2(0, 1), size).r, 2, 1);
+    cl = smaa_diagonal_code(foundLast, smaa_edge(last + int2(1, 0), size).g, smaa_edge(last + int2(1, -1), size).r, 1, 2);
+  } else {
+    cf = smaa_diagonal_code(foundFirst, smaa_edge(first + int2(-1, 0), size).g, smaa_edge(first + int2(0, -1), size).r, 1, 2);
+    cl = smaa_diagonal_code(foundLast, smaa_edge(last + int2(1, 1), size).g, smaa_edge(last + int2(1, 1), size).r, 2, 1);
+  }
+  return area_table.Load(int3(4 * kAreaTile + cf * kDiagTile + f, cl * kDiagTile + l, 0)).rg;
+}
+#endif
+
 float4 main(float4 position : SV_Position) : SV_Target {
   uint width, height;
   edges.GetDimensions(width, height);
@@ -129,6 +195,12 @@ float4 main(float4 position : SV_Position) : SV_Target {
   const int2 p = int2(position.xy);
   const float2 e = smaa_edge(p, size);
   float4 weights = float4(0.0, 0.0, 0.0, 0.0);
+#if MAX_SEARCH_STEPS_DIAG > 0
+  if (e.g > 0.5) {
+    precise const float2 diagonal = smaa_diagonal_kind(p, true, size) + smaa_diagonal_kind(p, false, size);
+    if (diagonal.x + diagonal.y > 0.0) return float4(diagonal, 0.0, 0.0);
+  }
+#endif
   if (e.g > 0.5) weights.rg = smaa_horizontal(p, size);
   if (e.r > 0.5) weights.ba = smaa_vertical(p, size);
   return weights;

@@ -106,6 +106,29 @@ PixelsD longSteps(double hdr) {
   return p;
 }
 
+// Diagonal lines: a diamond (45° on all four sides), and bars at slopes 0.85
+// and −1.2 (near-45° staircases with occasional double steps).
+PixelsD diagonalShapes(uint32_t width, uint32_t height, double hdr, int samples = 1) {
+  PixelsD p{width, height, std::vector<double>(size_t(width) * height * 4)};
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      double sum[4] = {0, 0, 0, 0};
+      for (int j = 0; j < samples; ++j)
+        for (int i = 0; i < samples; ++i) {
+          const double px = x + (i + 0.5) / samples, py = y + (j + 0.5) / samples;
+          double c[4] = {0.02, 0.03, 0.06, 1.0};
+          if (std::fabs(px - 0.3 * width) + std::fabs(py - 0.5 * height) < 0.3 * height) c[0] = 0.8 * hdr, c[1] = 0.55, c[2] = 0.05;
+          if (std::fabs((py - 0.5 * height) + 0.85 * (px - 0.72 * width)) < 2.0 && std::fabs(px - 0.72 * width) < 0.2 * width)
+            c[0] = 0.05, c[1] = 0.45, c[2] = 0.12;
+          if (std::fabs((py - 0.5 * height) - 1.2 * (px - 0.72 * width)) < 2.5 && std::fabs(py - 0.5 * height) < 0.4 * height)
+            c[0] = 0.9, c[1] = 0.9, c[2] = 0.9;
+          for (int k = 0; k < 4; ++k) sum[k] += c[k];
+        }
+      for (int k = 0; k < 4; ++k) p.at(x, y)[k] = sum[k] / (samples * samples);
+    }
+  return p;
+}
+
 struct NamedInput {
   std::string id;
   PixelsD pixels;
@@ -116,7 +139,8 @@ std::vector<NamedInput> smaaInputs(Format format) {
           {"shapes_128x96", aliasedShapes(128, 96, hdr)},
           {"shapes_7x3", aliasedShapes(7, 3, hdr)},
           {"shapes_1x1", aliasedShapes(1, 1, hdr)},
-          {"long_steps_200x10", longSteps(hdr)}};
+          {"long_steps_200x10", longSteps(hdr)},
+          {"diagonals_96x64", diagonalShapes(96, 64, hdr)}};
 }
 
 struct SmaaCase {
@@ -129,6 +153,7 @@ ParamOverrides overridesOf(const SmaaParams& p) {
           {"threshold", p.threshold},
           {"contrast_adaptation", p.contrastAdaptation},
           {"max_search_steps", int64_t(p.maxSearchSteps)},
+          {"max_search_steps_diag", int64_t(p.maxSearchStepsDiag)},
           {"corner_rounding", p.cornerRounding}};
 }
 
@@ -142,6 +167,10 @@ const std::vector<SmaaCase>& smaaCases() {
     for (int steps : {1, 4, 32}) {
       p = {}, p.maxSearchSteps = steps;
       c.push_back({"steps_" + std::to_string(steps), p});
+    }
+    for (int steps : {0, 20}) {
+      p = {}, p.maxSearchStepsDiag = steps;
+      c.push_back({"diagonal_steps_" + std::to_string(steps), p});
     }
     for (double rounding : {0.0, 100.0}) {
       p = {}, p.cornerRounding = rounding;
@@ -282,43 +311,58 @@ TEST_P(SmaaVsReference, ImagesWithoutEdgesAreUnchangedExactly) {
 // What SMAA is for: the aliased shapes come closer to their 16×16-supersampled
 // rendering (RMS over every value, linear light, RGBA16F).
 TEST_P(SmaaVsReference, ReducesAliasingAgainstSupersampledShapes) {
-  for (const uint32_t w : {97u, 128u}) {
-    const uint32_t h = w == 97u ? 61u : 96u;
-    const PixelsD ideal = aliasedShapes(w, h, 1.0, 16), aliased = aliasedShapes(w, h, 1.0);
+  for (const uint32_t w : {97u, 128u, 96u}) {
+    const uint32_t h = w == 97u ? 61u : w == 128u ? 96u : 64u;
+    const bool diagonal = w == 96u;
+    const PixelsD ideal = diagonal ? diagonalShapes(w, h, 1.0, 16) : aliasedShapes(w, h, 1.0, 16);
+    const PixelsD aliased = diagonal ? diagonalShapes(w, h, 1.0) : aliasedShapes(w, h, 1.0);
     const auto rms = [&](const PixelsD& p) {
       double s = 0;
       for (size_t i = 0; i < p.rgba.size(); ++i) s += (p.rgba[i] - ideal.rgba[i]) * (p.rgba[i] - ideal.rgba[i]);
       return std::sqrt(s / double(p.rgba.size()));
     };
     const double before = rms(aliased);
-    const Image out = runChain(device(), testRegistry(), encode(aliased, Format::RGBA16F), {{"smaa", {}}});
-    ASSERT_FALSE(out.bytes.empty());
-    const double after = rms(decode(out));
-    EXPECT_LT(after, tolerance::kSmaaAliasingRatio * before) << w << "x" << h;
-    std::cout << "  [smaa] " << GetParam() << " aliased " << w << "x" << h << ": RMS vs 16x16 supersampled " << before
-              << " -> " << after << " (" << after / before << ")\n";
+    for (const int64_t diagonalSteps : {int64_t(8), int64_t(0)}) {
+      const Image out = runChain(device(), testRegistry(), encode(aliased, Format::RGBA16F),
+                                 {{"smaa", {{"max_search_steps_diag", diagonalSteps}}}});
+      ASSERT_FALSE(out.bytes.empty());
+      const double after = rms(decode(out));
+      EXPECT_LT(after, tolerance::kSmaaAliasingRatio * before) << w << "x" << h;
+      std::cout << "  [smaa] " << GetParam() << (diagonal ? " diagonals " : " aliased ") << w << "x" << h
+                << " diagonal steps " << diagonalSteps << ": RMS vs 16x16 supersampled " << before << " -> " << after
+                << " (" << after / before << ")\n";
+    }
   }
 }
 
-// Without the diagonal search, a 45° staircase of single steps is a chain of
-// one-pixel Z lines: every pixel inside the staircase gets 1/8 on both of its
-// borders, the area a straight 45° line through the steps' midpoints cuts
-// off each pixel (docs/effects.md, "SMAA"). Checked on the reference (the GPU
-// matches it on the shapes above); registered per backend only because ctest
-// runs this binary's tests by backend name, like the next one.
-TEST_P(SmaaVsReference, FortyFiveDegreeStaircaseGetsAnEighthPerBorder) {
-  PixelsD img = flat(32, 32);
-  for (uint32_t y = 0; y < 32; ++y)
-    for (uint32_t x = 0; x < 32; ++x)
-      if (x + y >= 32) img.at(x, y)[0] = 0.05, img.at(x, y)[1] = 0.05, img.at(x, y)[2] = 0.05;
-  const PixelsD weights = reference::smaaWeights(reference::smaaEdges(img, SmaaParams{}), SmaaParams{});
+// A 45° staircase of single steps: with the diagonal search every pixel
+// inside it gets 1/8 on its top border (the area a straight 45° line through
+// the steps' midpoints cuts off it and off the pixel above); without it, the
+// staircase is a chain of one-pixel Z lines and gets 1/8 on both borders,
+// which blends the same (docs/effects.md, "SMAA"). Checked on the reference
+// (the GPU matches it on the shapes above); registered per backend only
+// because ctest runs this binary's tests by backend name, like the next one.
+TEST_P(SmaaVsReference, FortyFiveDegreeStaircaseGetsAnEighth) {
+  // x + y ≥ 64 dark: the staircase runs from (63, 1) to (1, 63); rows 12..52
+  // are more than 8 diagonal steps from both of its ends, where the image's
+  // border makes it bend.
+  PixelsD img = flat(64, 64);
+  for (uint32_t y = 0; y < 64; ++y)
+    for (uint32_t x = 0; x < 64; ++x)
+      if (x + y >= 64) img.at(x, y)[0] = 0.05, img.at(x, y)[1] = 0.05, img.at(x, y)[2] = 0.05;
   size_t checked = 0;
-  for (uint32_t y = 4; y < 28; ++y) {
-    const double* w = weights.at(32 - y, y);  // the staircase's first pixel in row y
-    for (int k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(w[k], 0.125) << "row " << y << " channel " << k;
-    ++checked;
+  for (const int diagonalSteps : {8, 0}) {
+    SmaaParams p;
+    p.maxSearchStepsDiag = diagonalSteps;
+    const PixelsD weights = reference::smaaWeights(reference::smaaEdges(img, p), p);
+    for (uint32_t y = 12; y <= 52; ++y) {
+      const double* w = weights.at(64 - y, y);  // the staircase's first pixel in row y
+      for (int k = 0; k < 4; ++k)
+        EXPECT_DOUBLE_EQ(w[k], k < 2 || diagonalSteps == 0 ? 0.125 : 0.0) << "row " << y << " channel " << k;
+      ++checked;
+    }
   }
-  std::cout << "  [smaa] 45-degree staircase: " << checked << " pixels with weights 1/8 on both borders\n";
+  std::cout << "  [smaa] 45-degree staircase: " << checked << " pixels with weights 1/8 (diagonal steps 8, 0)\n";
 }
 
 // `postfx list` shows it, built in, with its five parameters.
@@ -327,7 +371,7 @@ TEST_P(SmaaVsReference, CatalogueListsItWithItsParameters) {
   const auto it = std::find_if(list.begin(), list.end(), [](const EffectSummary& e) { return e.name == "smaa"; });
   ASSERT_NE(it, list.end());
   EXPECT_EQ(it->origin, "built-in");
-  ASSERT_EQ(it->params.size(), 5u);
+  ASSERT_EQ(it->params.size(), 6u);
   EXPECT_EQ(it->params[0].name, "edge_detection");
   EXPECT_EQ(it->params[3].name, "max_search_steps");
 }

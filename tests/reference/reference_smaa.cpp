@@ -95,6 +95,45 @@ std::array<double, 2> lineWeights(const LineFrame& f, const SmaaParams& p) {
   return {area.own * std::clamp(own, 0.0, 1.0), area.across * std::clamp(across, 0.0, 1.0)};
 }
 
+// ---- Diagonal lines (smaa_weights.hlsl's header) ----------------------------------
+struct Diagonal {
+  const Edges& edges;
+  bool rising;  // "/": both edges along (1, −1); else "\": top + right neighbour's left along (1, 1)
+  bool on(int x, int y) const {
+    return rising ? edges.left(x, y) && edges.top(x, y) : edges.top(x, y) && edges.left(x + 1, y);
+  }
+  // Run pixels after (x, y) along ±dir, at most `steps`; `found`: stopped at a non-run pixel.
+  int walk(int x, int y, int sign, int steps, bool& found) const {
+    const int dx = sign, dy = rising ? -sign : sign;
+    found = false;
+    for (int k = 1; k <= steps; ++k)
+      if (!on(x + k * dx, y + k * dy)) {
+        found = true;
+        return k - 1;
+      }
+    return steps;
+  }
+  static int code(bool found, bool h, bool v, int ifH, int ifV) { return !found || h == v ? kSmaaDiagNone : h ? ifH : ifV; }
+  // (own, across), or (0, 0) where (x, y) is on no run of 4 or more.
+  SmaaArea weights(int x, int y, int steps) const {
+    if (!on(x, y)) return {};
+    bool foundFirst = false, foundLast = false;
+    const int f = walk(x, y, -1, steps, foundFirst), l = walk(x, y, +1, steps, foundLast);
+    if (f + l + 1 < 4) return {};
+    const int dy = rising ? -1 : 1;
+    const int fx = x - f, fy = y - f * dy, lx = x + l, ly = y + l * dy;
+    int cf, cl;
+    if (rising) {
+      cf = code(foundFirst, edges.top(fx - 1, fy + 1), edges.left(fx, fy + 1), kSmaaDiagAway, kSmaaDiagInto);
+      cl = code(foundLast, edges.top(lx + 1, ly), edges.left(lx + 1, ly - 1), kSmaaDiagInto, kSmaaDiagAway);
+    } else {
+      cf = code(foundFirst, edges.top(fx - 1, fy), edges.left(fx, fy - 1), kSmaaDiagInto, kSmaaDiagAway);
+      cl = code(foundLast, edges.top(lx + 1, ly + 1), edges.left(lx + 1, ly + 1), kSmaaDiagAway, kSmaaDiagInto);
+    }
+    return smaaDiagonalArea(cf, cl, f, l);
+  }
+};
+
 }  // namespace
 
 PixelsD smaaEdges(const PixelsD& in, const SmaaParams& p, SmaaTrace* trace) {
@@ -122,6 +161,14 @@ PixelsD smaaWeights(const PixelsD& edgeImage, const SmaaParams& p) {
   for (int y = 0; y < int(out.height); ++y)
     for (int x = 0; x < int(out.width); ++x) {
       double* o = out.at(uint32_t(x), uint32_t(y));
+      if (edges.top(x, y) && p.maxSearchStepsDiag > 0) {
+        const SmaaArea a = Diagonal{edges, true}.weights(x, y, p.maxSearchStepsDiag);
+        const SmaaArea b = Diagonal{edges, false}.weights(x, y, p.maxSearchStepsDiag);
+        if (a.own + a.across + b.own + b.across > 0) {
+          o[0] = a.own + b.own, o[1] = a.across + b.across;
+          continue;
+        }
+      }
       if (edges.top(x, y)) {
         const auto w = lineWeights(LineFrame{edges, true, x, y}, p);
         o[0] = w[0], o[1] = w[1];

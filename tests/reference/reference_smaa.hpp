@@ -1,9 +1,9 @@
-// Double-precision reference of smaa (SMAA 1x without diagonal patterns): the
+// Double-precision reference of smaa (SMAA 1x): the
 // three passes of shaders_src/effects/smaa_{edges,weights,blend}.hlsl, from
 // their header comments. The input is the shader's view of the image
 // (decoded values). The area of a line is the definition's exact value in
-// double (postfx::smaaOrthogonalArea, the function the "smaa_area" table is
-// made of); the end-of-line searches are taken texel pair by texel pair from
+// double (postfx::smaaOrthogonalArea and smaaDiagonalArea, the functions the
+// "smaa_area" table is made of); the end-of-line searches are taken texel pair by texel pair from
 // the edge bits, without the search table or bilinear codes, so a wrong
 // table or a wrong code shows as a difference.
 //
@@ -29,6 +29,7 @@ struct SmaaParams {
   double threshold = 0.1;
   double contrastAdaptation = 2.0;
   int maxSearchSteps = 16;
+  int maxSearchStepsDiag = 8;  // 0: no diagonal lines
   double cornerRounding = 25.0;
 };
 

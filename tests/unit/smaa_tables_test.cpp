@@ -121,9 +121,20 @@ TEST(SmaaArea, TableHoldsTheAreasInItsLayout) {
   const Generator* g = findGenerator("smaa_area");
   ASSERT_NE(g, nullptr);
   ResourceDesc r;
-  r.width = r.height = 4 * kSmaaAreaTile;
+  r.width = 4 * kSmaaAreaTile + 4 * kSmaaDiagTile;
+  r.height = 4 * kSmaaAreaTile;
   std::vector<float> rgba(size_t(r.width) * r.height * 4, -1.0f);
   g->generate(EffectDescription{}, r, {}, rgba);
+  for (int cf = 0; cf < 4; ++cf)
+    for (int cl = 0; cl < 4; ++cl)
+      for (int f : {0, 3, 20})
+        for (int l : {0, 5, 20}) {
+          const size_t at = (size_t(cl * kSmaaDiagTile + l) * r.width + 4 * kSmaaAreaTile + size_t(cf * kSmaaDiagTile + f)) * 4;
+          const SmaaArea a = smaaDiagonalArea(cf, cl, f, l);
+          EXPECT_EQ(rgba[at], float(a.own));
+          EXPECT_EQ(rgba[at + 1], float(a.across));
+        }
+  EXPECT_EQ(rgba[(size_t(4 * kSmaaDiagTile) * r.width + 4 * kSmaaAreaTile) * 4], 0.0f);  // below the diagonal tiles
   for (int cl = 0; cl < 4; ++cl)
     for (int cr = 0; cr < 4; ++cr)
       for (int l : {0, 1, 7, 31, 63, 64})
@@ -190,4 +201,44 @@ TEST(SmaaSearch, KnownStepsAndTheTable) {
       EXPECT_EQ(rgba[at], float(step(line, crossing).towardsNegative));
       EXPECT_EQ(rgba[at + 1], float(step(line, crossing).towardsPositive));
     }
+}
+
+TEST(SmaaDiagonalArea, HandComputedValues) {
+  constexpr int kInto = kSmaaDiagInto, kAway = kSmaaDiagAway;
+  // No bend at either end (or both ways): the 45° line through the steps'
+  // midpoints cuts ½·½·½ off the pixel's corner and as much off the pixel across.
+  for (int f : {0, 4, 20})
+    for (int c : {kSmaaDiagNone, 3}) {
+      EXPECT_DOUBLE_EQ(smaaDiagonalArea(c, c, f, 7).own, 0.125);
+      EXPECT_DOUBLE_EQ(smaaDiagonalArea(c, c, f, 7).across, 0.125);
+    }
+  // Z into → away over 4 pixels, the first: o = ½ − ⅛ = ⅜, s = ⅞.
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kInto, kAway, 0, 3).own, 0.875 * 0.875 / 2);
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kInto, kAway, 0, 3).across, 0.125 * 0.125 / 2);
+  // Its middle (u = n/2 between pixels 1 and 2): s = ½ ± ⅛.
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kInto, kAway, 1, 2).own, 0.625 * 0.625 / 2);
+  // L from the first end: past the middle the 45° line.
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kAway, kSmaaDiagNone, 3, 0).own, 0.125);
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kAway, kSmaaDiagNone, 0, 3).own, 0.125 * 0.125 / 2);
+  // U away at both ends over 5 pixels: the middle one on the 45° line.
+  EXPECT_DOUBLE_EQ(smaaDiagonalArea(kAway, kAway, 2, 2).own, 0.125);
+}
+
+TEST(SmaaDiagonalArea, Symmetries) {
+  double worst = 0;
+  const auto mirrored = [](int c) { return c == kSmaaDiagInto ? kSmaaDiagAway : c == kSmaaDiagAway ? kSmaaDiagInto : c; };
+  for (int cf = 0; cf < 4; ++cf)
+    for (int cl = 0; cl < 4; ++cl)
+      for (int f = 0; f <= 20; ++f)
+        for (int l = 0; l <= 20; ++l) {
+          const SmaaArea a = smaaDiagonalArea(cf, cl, f, l), back = smaaDiagonalArea(cl, cf, l, f);
+          const SmaaArea other = smaaDiagonalArea(mirrored(cf), mirrored(cl), f, l);
+          worst = std::max({worst, std::fabs(a.own - back.own), std::fabs(a.across - back.across),
+                            std::fabs(a.own - other.across), std::fabs(a.across - other.own)});
+          ASSERT_GE(a.own, 0.0);
+          ASSERT_LE(a.own, 0.5);
+          ASSERT_GE(a.across, 0.0);
+          ASSERT_LE(a.across, 0.5);
+        }
+  EXPECT_LE(worst, 1e-15);
 }

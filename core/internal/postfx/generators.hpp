@@ -152,7 +152,9 @@ struct SmaaSearchStep {
 SmaaSearchStep smaaSearchStep(int lineCode, int crossingCode);
 void smaaSearchTable(uint32_t width, uint32_t height, std::span<float> rgba);
 //
-// "smaa_area" (at least 4·kSmaaAreaTile = 260 square; no settings): the share of a
+// "smaa_area" (at least 4·kSmaaAreaTile + 4·kSmaaDiagTile = 344 wide and
+// 4·kSmaaAreaTile = 260 high; no settings). Orthogonal lines, in the left
+// 260 × 260: the share of a
 // pixel on an orthogonal edge line that takes the colour across the line. The
 // line runs along the pixel's border over the pixels from the one at
 // distance l before it to the one at distance r after it (d = l + r + 1
@@ -179,6 +181,22 @@ struct SmaaArea {
   double own = 0, across = 0;
 };
 SmaaArea smaaOrthogonalArea(int leftCode, int rightCode, int leftDistance, int rightDistance);
+//
+// Diagonal lines, from x = 4·kSmaaAreaTile: a run of n = f + l + 1 pixels
+// along a 45° staircase of single steps (the pixel f after its first end, l
+// before its last, u = f + ½ along it), each cut at one corner by the line
+// through the steps' midpoints. At each end the edge past the run goes on
+// so that the line bends into the pixels (code 1, offset +½), away from them
+// (2, −½), or tells nothing (0; 3 both ways, also 0). Offset o(u) as the
+// orthogonal shapes with n for d: U (equal ends) o = e·|2u/n − 1|; Z o =
+// e_f + (e_l − e_f)·u/n; L from a single end to 0 at the middle, 0 beyond;
+// none: 0. With s = clamp(½ + o, 0, 1) the leg the line cuts off the pixel's
+// corner (the line taken at 45° within the pixel): own = s²/2, across =
+// (1 − s)²/2 (the pixel across the border on the corner's side, cut by the
+// same line). Texel (4·kSmaaAreaTile + c_f·kSmaaDiagTile + f, c_l·kSmaaDiagTile + l).
+inline constexpr uint32_t kSmaaDiagTile = 21;  // distances 0..20: diagonal searches of up to 20 steps
+inline constexpr int kSmaaDiagNone = 0, kSmaaDiagInto = 1, kSmaaDiagAway = 2;
+SmaaArea smaaDiagonalArea(int firstCode, int lastCode, int firstDistance, int lastDistance);
 void smaaAreaTable(uint32_t width, uint32_t height, std::span<float> rgba);
 
 }  // namespace postfx

@@ -1,8 +1,8 @@
 // The smaa effect's area table ("smaa_area"), computed from its definition
 // (generators.hpp, "smaa_area"): for an orthogonal edge line between two
 // crossing patterns, the area of the pixel under the reconstructed edge that
-// blends with the pixel across the edge. Diagonal lines are not tabled: the
-// effect's blending-weight pass handles orthogonal lines only (docs/effects.md).
+// blends with the pixel across the edge; for a diagonal line (a 45° staircase
+// of single steps) the same from the corner the line cuts off.
 #include <algorithm>
 #include <cmath>
 
@@ -68,12 +68,34 @@ SmaaArea smaaOrthogonalArea(int leftCode, int rightCode, int leftDistance, int r
   return r;
 }
 
+SmaaArea smaaDiagonalArea(int firstCode, int lastCode, int firstDistance, int lastDistance) {
+  const auto single = [](int c) { return c == kSmaaDiagInto || c == kSmaaDiagAway; };
+  const auto end = [](int c) { return c == kSmaaDiagInto ? 0.5 : -0.5; };
+  const double n = double(firstDistance + lastDistance + 1), u = double(firstDistance) + 0.5;
+  double o = 0.0;
+  if (single(firstCode) && single(lastCode) && firstCode == lastCode) o = end(firstCode) * std::fabs(2.0 * u / n - 1.0);
+  else if (single(firstCode) && single(lastCode)) o = end(firstCode) + (end(lastCode) - end(firstCode)) * u / n;
+  else if (single(firstCode)) o = u < n / 2.0 ? end(firstCode) * (1.0 - 2.0 * u / n) : 0.0;
+  else if (single(lastCode)) o = u > n / 2.0 ? end(lastCode) * (2.0 * u / n - 1.0) : 0.0;
+  const double s = std::clamp(0.5 + o, 0.0, 1.0);
+  return {s * s / 2.0, (1.0 - s) * (1.0 - s) / 2.0};
+}
+
 void smaaAreaTable(uint32_t width, uint32_t height, std::span<float> rgba) {
   std::fill(rgba.begin(), rgba.end(), 0.0f);
   for (uint32_t y = 0; y < height && y < 4 * kSmaaAreaTile; ++y)
     for (uint32_t x = 0; x < width && x < 4 * kSmaaAreaTile; ++x) {
       const SmaaArea area = smaaOrthogonalArea(int(x / kSmaaAreaTile), int(y / kSmaaAreaTile), int(x % kSmaaAreaTile),
                                                int(y % kSmaaAreaTile));
+      float* t = &rgba[(size_t(y) * width + x) * 4];
+      t[0] = float(area.own), t[1] = float(area.across), t[3] = 1.0f;
+    }
+  const uint32_t x0 = 4 * kSmaaAreaTile;
+  for (uint32_t y = 0; y < height && y < 4 * kSmaaDiagTile; ++y)
+    for (uint32_t x = x0; x < width && x < x0 + 4 * kSmaaDiagTile; ++x) {
+      const uint32_t dx = x - x0;
+      const SmaaArea area = smaaDiagonalArea(int(dx / kSmaaDiagTile), int(y / kSmaaDiagTile), int(dx % kSmaaDiagTile),
+                                             int(y % kSmaaDiagTile));
       float* t = &rgba[(size_t(y) * width + x) * 4];
       t[0] = float(area.own), t[1] = float(area.across), t[3] = 1.0f;
     }
