@@ -69,6 +69,7 @@ std::vector<Case> effectCases() {
   for (const char* preset : {"10", "39"}) cases.push_back(single("variant", {"fxaa", {{"preset", std::string(preset)}}}));
   cases.push_back(single("variant", {"smaa", {{"max_search_steps", int64_t(32)}}}));
   cases.push_back(single("variant", {"smaa", {{"edge_detection", std::string("color")}}}));
+  cases.push_back(single("variant", {"smaa", {{"max_search_steps_diag", int64_t(0)}}}));
   for (const char* curve : {"reinhard", "reinhard_white", "aces", "clamp"})
     cases.push_back(single("variant", {"tonemap", {{"curve", std::string(curve)}}}, Input::Hdr));
   for (const char* levels : {"3", "6"})

@@ -72,13 +72,18 @@ std::optional<uint32_t> fetchesPerPixel(const std::string& effect, const std::st
   if (e == "lut" && p == "main") return 1 + 3 + (str("interpolation") == "tetrahedral" ? 4 : 8);
   if (e == "fxaa" && p == "main") return fxaaFetches(str("preset"));
   // smaa: edges 7 (centre, left, top; past the early exit right, bottom and
-  // the two beyond left and top); weights, a pixel with both edges whose
-  // searches run every step: its edges + per axis 2 · max_search_steps
-  // bilinear pair reads, 2 search-table reads, 4 crossing Loads, 1 area
-  // read and 4 corner Loads; blend 3 weights + the colour and 2 neighbours.
+  // the two beyond left and top); weights, a pixel with both edges on no
+  // diagonal run whose searches run every step: its edges, the diagonal
+  // tests (5: "/" reads it and its two diagonal neighbours, "\" it and its
+  // right neighbour; none at max_search_steps_diag 0), and per axis
+  // 2 · max_search_steps bilinear pair reads, 2 search-table reads, 4
+  // crossing Loads, 1 area read and 4 corner Loads (a pixel on a diagonal
+  // run reads fewer: 2 · max_search_steps_diag + 9); blend 3 weights + the
+  // colour and 2 neighbours.
   if (e == "smaa") {
     if (p == "edges") return 7;
-    if (p == "weights") return 1 + 2 * (2 * uint32_t(num("max_search_steps")) + 11);
+    if (p == "weights")
+      return 1 + (num("max_search_steps_diag") > 0 ? 5 : 0) + 2 * (2 * uint32_t(num("max_search_steps")) + 11);
     if (p == "blend") return 6;
   }
   if (e == "deband" && p == "main") return 1 + 16 * uint32_t(num("iterations"));  // 4 bilinear-by-hand per iteration

@@ -6,19 +6,22 @@
 // rectangle, a disc with alpha 0.6, a long 2-pixel line at slope 1/30, a
 // triangle, text-like strokes and a 1-pixel vertical line) at 97×61 and
 // 128×96 (and at 7×3 and 1×1, where every search and neighbour read is
-// clamped), and two 100-pixel edges a step apart at 200×10 (longer than any
-// search), in a handful of flat colours whose luma steps all lie clearly off
+// clamped), two 100-pixel edges a step apart at 200×10 (longer than any
+// search) and diagonal shapes at 96×64 (a diamond, bars at slopes 0.85 and
+// −1.2: 45° staircases with and without double steps), in a handful of flat colours whose luma steps all lie clearly off
 // the threshold and off the contrast adaptation's ratio, so no edge decision
 // depends on rounding (the reference counts the decisions within
 // kSmaaEdgeMargin; the test asserts there are none). Formats RGBA8 UNORM and
 // RGBA16F for every case, also sRGB and RGBA32F for the default one (float
-// inputs carry an HDR colour of 4 in the rectangle).
+// inputs carry an HDR colour of 5 in the rectangle and the diamond). Cases:
+// the defaults, colour edges, 1/4/32 search steps, 0/20 diagonal steps,
+// corner rounding 0/100, threshold 0.25 with adaptation 3.
 //
 // Tolerance (tests/support/tolerances.hpp): the format's own bound per value
 // (1 LSB, 2 fp16 ulps, 2e-5 × max(1, |e|)), nothing more: the edge bits and
 // the searched ends are exact (0/1 texels, bilinear reads whose codes are
 // rounded), the areas are the table's fp32 roundings of the exact values
-// (2^-24 relative), and the blend is a few fp32 operations on values up to 4.
+// (2^-24 relative), and the blend is a few fp32 operations on values up to 5.
 // Where the blend's axis decision (or its no-blend test) is within
 // kSmaaBlendMargin of going the other way, both outcomes are accepted (the
 // pixels are counted and printed).
