@@ -154,9 +154,8 @@ void smaaSearchTable(uint32_t width, uint32_t height, std::span<float> rgba);
 //
 // "smaa_area" (at least 4·kSmaaAreaTile + 4·kSmaaDiagTile = 344 wide and
 // 4·kSmaaAreaTile = 260 high; no settings). Orthogonal lines, in the left
-// 260 × 260: the share of a
-// pixel on an orthogonal edge line that takes the colour across the line. The
-// line runs along the pixel's border over the pixels from the one at
+// 260 × 260: the share of a pixel on an orthogonal edge line that takes the
+// colour across the line. The line runs along the pixel's border over the pixels from the one at
 // distance l before it to the one at distance r after it (d = l + r + 1
 // pixels, the pixel at [l, l + 1] along it). At each end a crossing edge (on
 // the border past the end texel) lies on the pixel's own side ("down", code
