@@ -49,6 +49,7 @@ add_executable(postfx_unit_tests
   unit/fuzz_core_regressions_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/entry_effect.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/entry_cube.cpp
+  unit/smaa_tables_test.cpp
 )
 target_link_libraries(postfx_unit_tests PRIVATE postfx::core postfx::core_internal postfx_tolerances GTest::gtest_main)
 target_include_directories(postfx_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -174,6 +175,8 @@ if(POSTFX_BUILD_GL AND POSTFX_BUILD_VULKAN)
     reference/reference_cartoon.cpp
     reference/reference_perturbation.cpp
     reference/reference_fxaa.cpp
+    gpu/smaa_test.cpp
+    reference/reference_smaa.cpp
   )
   target_link_libraries(postfx_gpu_tests PRIVATE postfx_test_support GTest::gtest_main)
   target_compile_definitions(postfx_gpu_tests PRIVATE
