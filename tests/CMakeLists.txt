@@ -308,9 +308,9 @@ endif()
 # the CPU references and the models of vkBasalt's variants, PSNR, strips.
 add_executable(postfx_vs_vkbasalt vkbasalt/vs_vkbasalt_main.cpp vkbasalt/xwd_image.cpp vkbasalt/vkbasalt_models.cpp
                reference/reference_lens.cpp reference/reference_fxaa.cpp reference/reference_lut.cpp
-               reference/reference_color.cpp)
+               reference/reference_color.cpp reference/reference_smaa.cpp)
 target_include_directories(postfx_vs_vkbasalt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(postfx_vs_vkbasalt PRIVATE postfx::core postfx::support)
+target_link_libraries(postfx_vs_vkbasalt PRIVATE postfx::core postfx::core_internal postfx::support)
 postfx_warnings(postfx_vs_vkbasalt)
 # The bounded form (20 timed frames a run, ~1 minute): fails where an effect
 # expected to match (lut) differs beyond its bound, where vkBasalt differs from

@@ -7,6 +7,7 @@
 
 #include "reference/reference_fxaa.hpp"
 #include "reference/reference_lens.hpp"
+#include "reference/reference_smaa.hpp"
 
 namespace postfx::vkbasalt {
 
@@ -26,10 +27,11 @@ const std::vector<EffectMatch>& effectMatches() {
       {"deband", "deband:range=16:iterations=1", "debandRange = 16\ndebandIterations = 1\n",
        "no: different algorithms (vkBasalt: haasn's fuzzy-logic deband with ordered dither, as ReShade's "
        "Deband.fx; postfx: threshold replacement with hashed triangular dither)"},
-      {"smaa", "smaa",
+      {"smaa", "smaa:threshold=0.05:max_search_steps=32:max_search_steps_diag=16:corner_rounding=25",
        "smaaEdgeDetection = luma\nsmaaThreshold = 0.05\nsmaaMaxSearchSteps = 32\nsmaaMaxSearchStepsDiag = 16\n"
        "smaaCornerRounding = 25\n",
-       "yes (when postfx has smaa)"},
+       "partly: the same passes and orthogonal patterns; postfx's diagonal areas follow its own definition "
+       "(docs/effects.md), and its edges and search use no predication or reprojection"},
   };
   return table;
 }
@@ -157,6 +159,11 @@ std::optional<Image> postfxReference(const std::string& effect, const Image& cap
     p.range = 16;
     p.iterations = 1;
     return opaque(encode(reference::deband(l, p), Format::RGBA8_SRGB));
+  }
+  if (effect == "smaa") {  // the table's settings
+    reference::SmaaParams p;
+    p.threshold = 0.05, p.maxSearchSteps = 32, p.maxSearchStepsDiag = 16, p.cornerRounding = 25;
+    return opaque(encode(reference::smaa(l, p), Format::RGBA8_SRGB));
   }
   return std::nullopt;
 }

@@ -43,7 +43,7 @@ extra() { [ "$1" = - ] && { echo "—"; return; }; awk -v a="$1" -v b="$2" 'BEGI
     echo "| $e | $(cell "$px_ref") | $(cell "$vk_ref") | $(cell "$vk_model") | $(cell "$px_model") |"
   done <"$work/results.tsv"
   echo
-  echo "— : not modelled (deband: vkBasalt's is another algorithm; smaa: no CPU reference in this build)"
+  echo "— : not modelled (deband: vkBasalt's is another algorithm; smaa: vkBasalt ports the published SMAA with its precomputed tables, which postfx does not model)"
   echo "or postfx has no such effect."
   echo
   echo "## Frame time over the untouched frame (same run, lavapipe)"
