@@ -38,6 +38,7 @@
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/tolerances.hpp"
+#include "support/reused_chain.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -159,40 +160,6 @@ const std::vector<FxaaCase>& fxaaCases() {
 }
 
 const Format kFormats[] = {Format::RGBA8_UNORM, Format::RGBA8_SRGB, Format::RGBA16F, Format::RGBA32F};
-
-// One chain applied to many inputs (building a chain compiles its pipelines).
-class ReusedChain {
- public:
-  ReusedChain(Device& device, const std::vector<EffectStep>& steps, const ChainOptions& options = {})
-      : device_(device), chain_(device, testRegistry(), options) {
-    for (const auto& step : steps)
-      if (auto h = chain_.insert(step.name, step.params); !h) ADD_FAILURE() << step.name << ": " << h.error().describe();
-  }
-  Image run(const Image& in) {
-    auto tex = device_.createTexture({in.width, in.height, in.format});
-    if (!tex) {
-      ADD_FAILURE() << tex.error().describe();
-      return {};
-    }
-    Image out;
-    if (auto up = device_.upload(*tex, in.bytes); !up) {
-      ADD_FAILURE() << up.error().describe();
-    } else if (auto result = chain_.apply({*tex, 0.0, 0.0}); !result) {
-      ADD_FAILURE() << "apply: " << result.error().describe();
-    } else if (auto desc = device_.describe(*result); !desc) {
-      ADD_FAILURE() << desc.error().describe();
-    } else {
-      out = Image(desc->width, desc->height, desc->format);
-      if (auto down = device_.download(*result, out.bytes); !down) ADD_FAILURE() << down.error().describe(), out = {};
-    }
-    device_.destroyTexture(*tex);
-    return out;
-  }
-
- private:
-  Device& device_;
-  Chain chain_;
-};
 
 struct Measured {
   double worst = 0, maxAbs = 0, maxUnit = 0;  // unit: LSB (8-bit) or fp16 ulps

@@ -41,6 +41,7 @@
 #include "support/compare.hpp"
 #include "support/gpu_fixture.hpp"
 #include "support/tolerances.hpp"
+#include "support/reused_chain.hpp"
 
 namespace postfx::testing {
 namespace {
@@ -213,45 +214,6 @@ Measured checkAgainst(const Image& gpu, const PixelsD& refPixels, double slack, 
   EXPECT_LE(m.worst, 1.0) << what << ": worst " << m.where;
   return m;
 }
-
-// One chain applied to many inputs (formats and sizes vary): building a
-// chain compiles its pipelines, which would otherwise dominate these tests.
-class ReusedChain {
- public:
-  ReusedChain(Device& device, const std::vector<EffectStep>& steps, const ChainOptions& options = {})
-      : device_(device), chain_(device, testRegistry(), options) {
-    for (const auto& step : steps)
-      if (auto h = chain_.insert(step.name, step.params); !h) ADD_FAILURE() << step.name << ": " << h.error().describe();
-  }
-  // The output of one frame at `time` seconds; empty (and a failure) on error.
-  Image run(const Image& in, double time = 0.0) {
-    auto tex = device_.createTexture({in.width, in.height, in.format});
-    if (!tex) {
-      ADD_FAILURE() << tex.error().describe();
-      return {};
-    }
-    Image out;
-    if (auto up = device_.upload(*tex, in.bytes); !up) {
-      ADD_FAILURE() << up.error().describe();
-    } else if (auto result = chain_.apply({*tex, time, 0.0}); !result) {
-      ADD_FAILURE() << "apply: " << result.error().describe();
-    } else if (auto desc = device_.describe(*result); !desc) {
-      ADD_FAILURE() << desc.error().describe();
-    } else {
-      out = Image(desc->width, desc->height, desc->format);
-      if (auto down = device_.download(*result, out.bytes); !down) {
-        ADD_FAILURE() << down.error().describe();
-        out = {};
-      }
-    }
-    device_.destroyTexture(*tex);
-    return out;
-  }
-
- private:
-  Device& device_;
-  Chain chain_;
-};
 
 class LensEffectVsReference : public BackendTest {};
 

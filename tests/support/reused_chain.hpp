@@ -1,7 +1,6 @@
 // One chain applied to many inputs (formats and sizes may vary): building a
 // chain compiles its pipelines, which would otherwise dominate a test that
-// runs an effect on many images. (fxaa_test.cpp and lens_effects_test.cpp
-// still hold their own copies of this class.)
+// runs an effect on many images (fxaa, lens effects, smaa).
 #pragma once
 
 #include <gtest/gtest.h>
