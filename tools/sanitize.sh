@@ -17,6 +17,11 @@ ninja -C "$build" -j"${POSTFX_SANITIZE_JOBS:-2}" postfx_unit_tests postfx_suppor
   postfx_cli_tests postfx postfx_fault_tests postfx_determinism_tests postfx_demo_scene_tests postfx_demo_anim_tests \
   postfx_demo_scene_gen_tests
 
+# The evidence for the one suppression: OSMesa leaks with no postfx code at all.
+probe=$build/osmesa_leak_probe
+c++ -std=c++20 -fsanitize=address -g1 "$root/tests/sanitize/osmesa_leak_probe.cpp" -lOSMesa -o "$probe"
+echo "sanitize.sh: OSMesa alone: $(LSAN_OPTIONS= "$probe" 2>&1 | grep -E '^SUMMARY|probe:' | tr '\n' ' ')"
+
 # The Vulkan loader dlcloses the driver before the process ends; LSan then
 # cannot name the frames of anything the driver leaked, and a suppression by
 # library cannot match. Preloading the driver (after the ASan runtime, which
@@ -32,6 +37,7 @@ export LSAN_OPTIONS="suppressions=$root/tools/sanitizers/lsan.supp:print_suppres
 cd "$build"
 # unit: core, effect files, images, CLI parsing; cli: the tool as a process;
 # vulkan: every GPU test on lavapipe with the validation layer, faults and
-# determinism included. The GL tests run in the normal build only (llvmpipe
-# through OSMesa is slow under ASan's allocator).
+# determinism included (those two also run GL through OSMesa). The GL-only
+# tests run in the normal build only (llvmpipe through OSMesa is slow under
+# ASan's allocator).
 ctest -j2 --output-on-failure --timeout 900 -L '^(unit|cli|vulkan)$' -E 'NOT_BUILT|core_isolation|core_public_headers|^install\.' "$@"

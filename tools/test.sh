@@ -4,7 +4,9 @@
 # then the unit, CLI and Vulkan tests again under ASan + UBSan + LSan
 # (tools/sanitize.sh), then every fuzz target for a bounded time
 # (tools/fuzz.sh, POSTFX_FUZZ_SECONDS per target, default 30).
-# Extra arguments go to the first ctest only (bash tools/test.sh -L vulkan);
+# The unit, CLI and Vulkan tests run in the sanitizer stage only (see below).
+# Extra arguments go to the first ctest only (bash tools/test.sh -L vulkan),
+# which then runs exactly what they select;
 # POSTFX_TEST_STAGES=normal (or sanitize, fuzz, or a comma list) runs only those.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -13,7 +15,13 @@ stages=",${POSTFX_TEST_STAGES:-normal,sanitize,fuzz},"
 bash "$root/tools/build.sh"
 start=$SECONDS
 if [[ $stages == *,normal,* ]]; then
-  ( cd "$build" && ctest -j2 --output-on-failure --timeout 600 "$@" )
+  # With the sanitizer stage to come and no test selection given, the tests
+  # labelled unit, cli or vulkan run there only (under ASan + UBSan + LSan),
+  # not twice: the normal build runs the GL, cross-backend, demo, install,
+  # vkBasalt, steady-state and benchmark-smoke tests.
+  select=("$@")
+  if [[ $# -eq 0 && $stages == *,sanitize,* ]]; then select=(-LE '^(unit|cli|vulkan)$'); fi
+  ( cd "$build" && ctest -j2 --output-on-failure --timeout 600 "${select[@]}" )
   echo "test.sh: normal build's tests passed ($((SECONDS - start)) s)"
 fi
 if [[ $stages == *,sanitize,* ]]; then

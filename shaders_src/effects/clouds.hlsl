@@ -29,9 +29,12 @@ Texture2D source : register(t0);
 Texture2D noise : register(t1);
 Texture2D scene_depth : register(t2);  // sky only
 
+// The sky is computed for every pixel and chosen at the end: with an early
+// `return c` for k = 0 before the noise loads, lavapipe (Mesa 22.3) leaks
+// about 820 KB per process that compiles the pass (LeakSanitizer, driver
+// frames only; the same shader with the select instead does not).
 float4 over(float2 p, float4 c, float m) {
   const float k = opacity * m;
-  if (k == 0.0) return c;
   const int2 size = pfx_map_size(noise);
   const float4 a = pfx_sample_wrapped(noise, scale * p + pfx_scroll(pfx_time, scale * wind, size), size);
   const float2 w = warp * (2.0 * a.rg - 1.0);
@@ -40,7 +43,7 @@ float4 over(float2 p, float4 c, float m) {
   const float d = saturate((0.5 * (a.a + b.a) - cover) / (1.0 - cover));
   const float3 g = lerp(horizon, zenith, 1.0 - p.y / pfx_input_size.y);
   const float3 sky = lerp(g, cloud_color, d);
-  return float4(lerp(c.rgb, sky, k), c.a);
+  return k == 0.0 ? c : float4(lerp(c.rgb, sky, k), c.a);  // k = 0: the input exactly
 }
 
 float4 main(float4 position : SV_Position) : SV_Target {

@@ -203,6 +203,7 @@ TEST(DemoFrameBuilder, FramesDoNotDependOnHistory) {
   }
   for (size_t m = 0; m < fa.dynamicVertices.size(); ++m) {
     ASSERT_EQ(fa.dynamicVertices[m].size(), fb.dynamicVertices[m].size());
+    if (fa.dynamicVertices[m].empty()) continue;  // memcmp must not see the null data() of an empty vector
     EXPECT_EQ(std::memcmp(fa.dynamicVertices[m].data(), fb.dynamicVertices[m].data(),
                           fa.dynamicVertices[m].size() * sizeof(SceneVertex)),
               0);
