@@ -5,6 +5,11 @@ include(GoogleTest)
 add_library(postfx_tolerances STATIC support/tolerances.cpp)
 target_include_directories(postfx_tolerances PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 postfx_warnings(postfx_tolerances)
+# A folder of Khronos glTF sample models (BoxAnimated, SimpleMorph,
+# SimpleSkin) for the sample-model tests; empty (the default) or absent: those
+# tests skip. The environment variable of the same name overrides it at run time.
+set(POSTFX_SAMPLE_GLTF_DIR "" CACHE PATH "Folder of Khronos glTF sample models for the sample tests (empty: skip)")
+
 # docs/testing.md's one bad-input table: the tests that own a kind of bad
 # input write its rows into POSTFX_BAD_INPUTS_DIR (tests/support/
 # bad_input_rows.hpp); each runs once as bad_inputs.<source> (excluded from its
@@ -286,7 +291,7 @@ if(TARGET postfx_demo_app)
   add_executable(postfx_demo_tests demo/demo_scene_test.cpp)
   target_link_libraries(postfx_demo_tests PRIVATE postfx_demo_app GTest::gtest_main)
   target_compile_definitions(postfx_demo_tests PRIVATE
-    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf")
+    POSTFX_SAMPLE_GLTF_DIR="${POSTFX_SAMPLE_GLTF_DIR}")
   if(TARGET postfx_demo_scene_files)
     add_dependencies(postfx_demo_tests postfx_demo_scene_files)
   endif()
@@ -346,7 +351,7 @@ if(TARGET postfx_demo_scene)
   target_link_libraries(postfx_demo_scene_tests PRIVATE postfx_demo_scene GTest::gtest_main)
   target_compile_definitions(postfx_demo_scene_tests PRIVATE
     POSTFX_FUZZ_REGRESSIONS_DIR="${PROJECT_SOURCE_DIR}/fuzz/regressions"
-    POSTFX_SAMPLE_GLTF_DIR="${PROJECT_SOURCE_DIR}/../shared/gltf"
+    POSTFX_SAMPLE_GLTF_DIR="${POSTFX_SAMPLE_GLTF_DIR}"
     POSTFX_BAD_INPUTS_DIR="${POSTFX_BAD_INPUTS_DIR}")
   target_include_directories(postfx_demo_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   postfx_warnings(postfx_demo_scene_tests)

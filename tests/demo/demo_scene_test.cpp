@@ -389,7 +389,7 @@ TEST_P(DemoSceneTest, HeadlessRunWritesFramesSheetAndBuffers) {
 // render with non-zero velocity where they move. Skipped without the folder.
 TEST_P(DemoSceneTest, SampleModelsAnimateWithVelocity) {
   const fs::path dir = POSTFX_SAMPLE_GLTF_DIR;
-  if (!fs::exists(dir)) GTEST_SKIP() << "sample models not found at " << dir << " (they live beside the repository)";
+  if (!fs::exists(dir)) GTEST_SKIP() << "sample models not found at " << dir << " (set POSTFX_SAMPLE_GLTF_DIR to a folder of Khronos samples)";
   for (const char* file : {"BoxAnimated.gltf", "SimpleMorph.gltf", "SimpleSkin.gltf"}) {
     auto scene = loadGltf((dir / file).string());
     ASSERT_TRUE(scene.ok()) << scene.error().describe();

@@ -1,7 +1,7 @@
-// Khronos glTF sample models (beside the clone, in shared/gltf) load with the
-// counts their files declare. Skipped when the folder is absent. The folder is
-// the build's POSTFX_SAMPLE_GLTF_DIR (beside the clone), or the environment
-// variable of the same name when set (for worktrees elsewhere).
+// Khronos glTF sample models load with the counts their files declare. The
+// folder is the environment variable POSTFX_SAMPLE_GLTF_DIR when set, else the
+// build's CMake cache variable of that name; skipped when neither names an
+// existing folder.
 #include "scene/gltf_loader.hpp"
 
 #include <gtest/gtest.h>
@@ -26,7 +26,7 @@ Scene loadSample(const char* name) {
 
 #define SKIP_WITHOUT_SAMPLES()                                                                   \
   if (!std::filesystem::is_directory(sampleDir()))                                               \
-  GTEST_SKIP() << "sample glTF folder " << sampleDir() << " is absent (CI has it beside the clone)"
+  GTEST_SKIP() << "sample glTF folder " << sampleDir() << " is not set or absent (set POSTFX_SAMPLE_GLTF_DIR)"
 
 TEST(GltfSamples, BoxAnimated) {
   SKIP_WITHOUT_SAMPLES();
