@@ -20,5 +20,6 @@ int main() {
   OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   OSMesaDestroyContext(ctx);
   std::printf("osmesa_leak_probe: context created, made current, destroyed\n");
+  std::fflush(stdout);  // LeakSanitizer ends the process with _exit, which does not flush
   return 0;
 }
