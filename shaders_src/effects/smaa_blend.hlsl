@@ -13,13 +13,14 @@
 // bits; the double reference is tests/reference/reference_smaa.*.
 Texture2D source : register(t0);
 Texture2D weights : register(t1);
+cbuffer Params : register(b0) {
+  float2 pfx_input_size;
+};
 
 float4 smaa_texel(Texture2D t, int2 q, int2 size) { return t.Load(int3(clamp(q, int2(0, 0), size - 1), 0)); }
 
 float4 main(float4 position : SV_Position) : SV_Target {
-  uint width, height;
-  source.GetDimensions(width, height);
-  const int2 size = int2(width, height);
+  const int2 size = int2(pfx_input_size);  // t0's size, from the cbuffer (no per-pixel query)
   const int2 p = int2(position.xy);
   const float4 w = smaa_texel(weights, p, size);
   const float right = smaa_texel(weights, p + int2(1, 0), size).a, bottom = smaa_texel(weights, p + int2(0, 1), size).g;

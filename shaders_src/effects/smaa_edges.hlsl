@@ -18,6 +18,7 @@
 #include "postfx/color.hlsli"
 
 cbuffer Params : register(b0) {
+  float2 pfx_input_size;
   float threshold;
   float contrast_adaptation;
 };
@@ -41,9 +42,7 @@ float smaa_delta(float3 a, float3 b) {
 }
 
 float4 main(float4 position : SV_Position) : SV_Target {
-  uint width, height;
-  source.GetDimensions(width, height);
-  const int2 size = int2(width, height);
+  const int2 size = int2(pfx_input_size);  // t0's size, from the cbuffer (no per-pixel query)
   const int2 p = int2(position.xy);
   const float3 c = smaa_encoded_at(p, size);
   const float3 cLeft = smaa_encoded_at(p - int2(1, 0), size), cTop = smaa_encoded_at(p - int2(0, 1), size);

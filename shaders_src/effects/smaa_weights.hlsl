@@ -48,6 +48,7 @@
 // with weights exact in 8 bits, and only their rounded codes are used); the
 // double reference is tests/reference/reference_smaa.*.
 cbuffer Params : register(b0) {
+  float2 pfx_input_size;
   float corner_rounding;
 };
 Texture2D edges : register(t0);
@@ -189,9 +190,7 @@ float2 smaa_diagonal_kind(int2 p, bool rising, int2 size) {
 #endif
 
 float4 main(float4 position : SV_Position) : SV_Target {
-  uint width, height;
-  edges.GetDimensions(width, height);
-  const int2 size = int2(width, height);
+  const int2 size = int2(pfx_input_size);  // t0's size, from the cbuffer (no per-pixel query)
   const int2 p = int2(position.xy);
   const float2 e = smaa_edge(p, size);
   float4 weights = float4(0.0, 0.0, 0.0, 0.0);

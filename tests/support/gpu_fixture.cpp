@@ -1,4 +1,5 @@
 #include "support/gpu_fixture.hpp"
+#include "support/reused_chain.hpp"
 
 namespace postfx::testing {
 
@@ -45,26 +46,7 @@ Image runChainWith(Device& device, Registry& registry, const Image& input, const
       return {};
     }
   }
-  auto tex = device.createTexture({input.width, input.height, input.format});
-  if (!tex) {
-    ADD_FAILURE() << tex.error().describe();
-    return {};
-  }
-  Image out;
-  if (auto up = device.upload(*tex, input.bytes); !up) {
-    ADD_FAILURE() << up.error().describe();
-  } else if (auto result = chain.apply({*tex, 0.0, 0.0}); !result) {
-    ADD_FAILURE() << "apply: " << result.error().describe();
-  } else {
-    auto desc = device.describe(*result);
-    out = Image(desc->width, desc->height, desc->format);
-    if (auto down = device.download(*result, out.bytes); !down) {
-      ADD_FAILURE() << down.error().describe();
-      out = {};
-    }
-  }
-  device.destroyTexture(*tex);
-  return out;
+  return applyOnce(device, chain, input);
 }
 
 }  // namespace postfx::testing

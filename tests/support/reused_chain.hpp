@@ -11,6 +11,32 @@
 
 namespace postfx::testing {
 
+// One frame of `chain` on `input` at `time` seconds: upload to a fresh
+// texture, apply, download the output. Empty (and a test failure) on error.
+inline Image applyOnce(Device& device, Chain& chain, const Image& input, double time = 0.0) {
+  auto tex = device.createTexture({input.width, input.height, input.format});
+  if (!tex) {
+    ADD_FAILURE() << tex.error().describe();
+    return {};
+  }
+  Image out;
+  if (auto up = device.upload(*tex, input.bytes); !up) {
+    ADD_FAILURE() << up.error().describe();
+  } else if (auto result = chain.apply({*tex, time, 0.0}); !result) {
+    ADD_FAILURE() << "apply: " << result.error().describe();
+  } else if (auto desc = device.describe(*result); !desc) {
+    ADD_FAILURE() << desc.error().describe();
+  } else {
+    out = Image(desc->width, desc->height, desc->format);
+    if (auto down = device.download(*result, out.bytes); !down) {
+      ADD_FAILURE() << down.error().describe();
+      out = {};
+    }
+  }
+  device.destroyTexture(*tex);
+  return out;
+}
+
 class ReusedChain {
  public:
   ReusedChain(Device& device, const std::vector<EffectStep>& steps, const ChainOptions& options = {})
@@ -19,29 +45,7 @@ class ReusedChain {
       if (auto h = chain_.insert(step.name, step.params); !h) ADD_FAILURE() << step.name << ": " << h.error().describe();
   }
   // The output of one frame at `time` seconds; empty (and a failure) on error.
-  Image run(const Image& in, double time = 0.0) {
-    auto tex = device_.createTexture({in.width, in.height, in.format});
-    if (!tex) {
-      ADD_FAILURE() << tex.error().describe();
-      return {};
-    }
-    Image out;
-    if (auto up = device_.upload(*tex, in.bytes); !up) {
-      ADD_FAILURE() << up.error().describe();
-    } else if (auto result = chain_.apply({*tex, time, 0.0}); !result) {
-      ADD_FAILURE() << "apply: " << result.error().describe();
-    } else if (auto desc = device_.describe(*result); !desc) {
-      ADD_FAILURE() << desc.error().describe();
-    } else {
-      out = Image(desc->width, desc->height, desc->format);
-      if (auto down = device_.download(*result, out.bytes); !down) {
-        ADD_FAILURE() << down.error().describe();
-        out = {};
-      }
-    }
-    device_.destroyTexture(*tex);
-    return out;
-  }
+  Image run(const Image& in, double time = 0.0) { return applyOnce(device_, chain_, in, time); }
 
  private:
   Device& device_;
